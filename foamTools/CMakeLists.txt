@@ -1,0 +1,1 @@
+# foamTools: see README.md

@@ -1,0 +1,1 @@
+# meshing: see README.md

@@ -1,0 +1,35 @@
+# The SPH library (physics, backends, case reading, I/O, run driver) and the porosph executable.
+add_library(porosph_core STATIC
+  case/toml_table.cpp
+  case/case_reader.cpp
+  case/particle_builder.cpp
+  io/atomic_file.cpp
+  io/vtu.cpp
+  io/pvd.cpp
+  io/history.cpp
+  io/particle_io.cpp
+  run/progress.cpp
+  run/simulation.cpp
+  backends/backend_factory.cpp
+  backends/cpu/cpu_backend.cpp)
+target_include_directories(porosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(porosph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 PRIVATE porosph_warnings)
+target_compile_definitions(porosph_core PUBLIC TOML11_ERROR_MESSAGE_COLORIZED=false)
+
+if(POROSPH_HAVE_CUDA)
+  # Same Stepper and functors as the CPU backend, compiled by nvcc.
+  add_library(porosph_cuda STATIC backends/cuda/cuda_backend.cu)
+  set_target_properties(porosph_cuda PROPERTIES CUDA_STANDARD 20 CUDA_STANDARD_REQUIRED ON
+                                                 POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(porosph_cuda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_options(porosph_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math -lineinfo>)
+  target_link_libraries(porosph_cuda PUBLIC CUDA::cudart PRIVATE porosph_warnings)
+  target_link_libraries(porosph_core PUBLIC porosph_cuda)
+else()
+  target_sources(porosph_core PRIVATE backends/cuda/no_cuda.cpp)
+endif()
+
+add_executable(porosph app/main.cpp)
+target_link_libraries(porosph PRIVATE porosph_core CLI11::CLI11 porosph_warnings)
+target_compile_definitions(porosph PRIVATE POROSPH_VERSION="${PROJECT_VERSION}")
+install(TARGETS porosph)

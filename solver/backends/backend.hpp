@@ -1,0 +1,43 @@
+#pragma once
+// What the run driver sees of a backend: upload particles, advance, reduce, download. Backends are
+// Stepper<D, Real, Exec> behind this interface; they own the memory and the parallel loops only.
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "sph/particle_set.hpp"
+#include "sph/physics_setup.hpp"
+#include "sph/step_stats.hpp"
+
+namespace porosph {
+
+class Backend {
+ public:
+  virtual ~Backend() = default;
+  virtual std::string description() const = 0;  // e.g. "cpu (OpenMP, 2 threads, double)"
+  virtual void upload(const ParticleSet& ps) = 0;
+  virtual StepStats step(double dt) = 0;
+  virtual StepStats stats() = 0;
+  virtual Totals totals() = 0;
+  virtual void download(ParticleSet& ps) = 0;
+};
+
+// Raised when a requested backend cannot run here (no GPU, built without CUDA).
+class BackendUnavailable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct BackendOptions {
+  std::string device = "cpu";  // cpu | cuda
+  int threads = 0;             // CPU threads, 0: OpenMP default
+  int gpu = 0;                 // CUDA device index
+};
+
+std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);
+std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads);
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu);
+bool cuda_backend_compiled();
+bool cuda_device_available(std::string* why = nullptr);
+
+}  // namespace porosph

@@ -1,0 +1,15 @@
+#include "backends/backend.hpp"
+
+namespace porosph {
+
+std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt) {
+  if (opt.device == "cpu") return make_cpu_backend(setup, opt.threads);
+  if (opt.device == "cuda") {
+    std::string why;
+    if (!cuda_device_available(&why)) throw BackendUnavailable("--device cuda: " + why);
+    return make_cuda_backend(setup, opt.gpu);
+  }
+  throw std::invalid_argument("unknown device '" + opt.device + "' (expected cpu or cuda)");
+}
+
+}  // namespace porosph

@@ -1,0 +1,15 @@
+// The CPU backend: the shared Stepper on OpenMP, in double precision.
+#include "backends/cpu/omp_exec.hpp"
+#include "backends/stepper_backend.hpp"
+
+namespace porosph {
+
+std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads) {
+  auto exec = std::make_unique<OmpExec>(threads);
+  const std::string desc = "cpu (OpenMP, " + std::to_string(exec->threads()) + " threads, double)";
+  if (setup.dim == 2) return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc);
+  if (setup.dim == 3) return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc);
+  throw std::invalid_argument("dimension must be 2 or 3");
+}
+
+}  // namespace porosph

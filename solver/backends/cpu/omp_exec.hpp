@@ -1,0 +1,83 @@
+#pragma once
+// CPU execution policy: OpenMP loops over particles, host vectors as memory, a counting sort by cell.
+#include <omp.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
+namespace porosph {
+
+class OmpExec {
+ public:
+  template <class T>
+  using Buffer = std::vector<T>;
+
+  explicit OmpExec(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
+  int threads() const { return threads_; }
+
+  template <class T>
+  Buffer<T> alloc(size_t n) {
+    return Buffer<T>(n);
+  }
+  template <class T>
+  void upload(Buffer<T>& dst, const T* src, size_t n) {
+    std::copy(src, src + n, dst.begin());
+  }
+  template <class T>
+  void download(T* dst, const Buffer<T>& src, size_t n) {
+    std::copy(src.begin(), src.begin() + static_cast<std::ptrdiff_t>(n), dst);
+  }
+  template <class T>
+  void fill(Buffer<T>& b, size_t n, T value) {
+    std::fill(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n), value);
+  }
+
+  template <class F>
+  void for_each(uint32_t n, const F& f) {
+#pragma omp parallel for num_threads(threads_) schedule(static)
+    for (int64_t i = 0; i < static_cast<int64_t>(n); ++i) f(static_cast<uint32_t>(i));
+  }
+
+  template <class T, class F, class Op>
+  T reduce(uint32_t n, T init, const F& f, const Op& op) {
+    std::vector<T> partial(static_cast<size_t>(threads_), init);
+#pragma omp parallel num_threads(threads_)
+    {
+      T local = init;
+#pragma omp for schedule(static) nowait
+      for (int64_t i = 0; i < static_cast<int64_t>(n); ++i) local = op(local, f(static_cast<uint32_t>(i)));
+      partial[static_cast<size_t>(omp_get_thread_num())] = local;
+    }
+    T r = init;
+    for (const T& p : partial) r = op(r, p);  // fixed order: results do not depend on scheduling
+    return r;
+  }
+
+  // Stable counting sort of keys in [0, nkeys): keys are sorted in place, perm[i] is the old index of
+  // the particle now at i, and [cell_start[k], cell_end[k]) is the range of key k.
+  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start,
+                  uint32_t* cell_end) {
+    count_.assign(nkeys + 1, 0u);
+    for (uint32_t i = 0; i < n; ++i) ++count_[keys[i] + 1];
+    for (uint32_t k = 0; k < nkeys; ++k) count_[k + 1] += count_[k];
+    std::memcpy(cell_start, count_.data(), nkeys * sizeof(uint32_t));
+    for (uint32_t i = 0; i < n; ++i) perm[count_[keys[i]]++] = i;
+    std::memcpy(cell_end, count_.data(), nkeys * sizeof(uint32_t));
+    for (uint32_t k = 0; k < nkeys; ++k)
+      for (uint32_t i = cell_start[k]; i < cell_end[k]; ++i) keys[i] = k;
+  }
+
+  template <class T>
+  void gather(T* dst, const T* src, const uint32_t* perm, uint32_t n) {
+#pragma omp parallel for num_threads(threads_) schedule(static)
+    for (int64_t i = 0; i < static_cast<int64_t>(n); ++i) dst[i] = src[perm[i]];
+  }
+
+ private:
+  int threads_;
+  std::vector<uint32_t> count_;
+};
+
+}  // namespace porosph

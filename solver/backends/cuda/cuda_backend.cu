@@ -1,0 +1,33 @@
+// The CUDA backend: the same Stepper and functors as the CPU backend, run as kernels. Working
+// precision is float (positions stay double, and pairs use cell-relative coordinates).
+#include "backends/cuda/cuda_exec.cuh"
+#include "backends/stepper_backend.hpp"
+
+namespace porosph {
+
+bool cuda_backend_compiled() { return true; }
+
+bool cuda_device_available(std::string* why) {
+  int count = 0;
+  const cudaError_t e = cudaGetDeviceCount(&count);
+  if (e != cudaSuccess || count == 0) {
+    if (why)
+      *why = std::string("no CUDA GPU is usable on this machine (") +
+             (e != cudaSuccess ? cudaGetErrorString(e) : "no device found") + "); run with --device cpu";
+    return false;
+  }
+  return true;
+}
+
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu) {
+  auto exec = std::make_unique<CudaExec>(gpu);
+  cudaDeviceProp prop{};
+  cuda_check(cudaGetDeviceProperties(&prop, gpu), "cudaGetDeviceProperties");
+  const std::string desc = std::string("cuda (") + prop.name + ", float)";
+  using R = float;
+  if (setup.dim == 2) return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc);
+  if (setup.dim == 3) return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc);
+  throw std::invalid_argument("dimension must be 2 or 3");
+}
+
+}  // namespace porosph

@@ -1,0 +1,208 @@
+#pragma once
+// GPU execution policy: device buffers, one thread per particle, block reductions finished on the host
+// in a fixed order (deterministic), and a CUB radix sort by cell key.
+#include <cuda_runtime.h>
+
+#include <cub/device/device_radix_sort.cuh>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace porosph {
+
+inline void cuda_check(cudaError_t e, const char* what) {
+  if (e != cudaSuccess) throw std::runtime_error(std::string("CUDA error in ") + what + ": " + cudaGetErrorString(e));
+}
+
+template <class T>
+class DeviceBuffer {
+ public:
+  DeviceBuffer() = default;
+  explicit DeviceBuffer(size_t n) : n_(n) {
+    if (n) cuda_check(cudaMalloc(&p_, n * sizeof(T)), "cudaMalloc");
+  }
+  DeviceBuffer(DeviceBuffer&& o) noexcept : p_(std::exchange(o.p_, nullptr)), n_(std::exchange(o.n_, 0)) {}
+  DeviceBuffer& operator=(DeviceBuffer&& o) noexcept {
+    std::swap(p_, o.p_);
+    std::swap(n_, o.n_);
+    return *this;
+  }
+  DeviceBuffer(const DeviceBuffer&) = delete;
+  DeviceBuffer& operator=(const DeviceBuffer&) = delete;
+  ~DeviceBuffer() {
+    if (p_) cudaFree(p_);
+  }
+  T* data() { return p_; }
+  const T* data() const { return p_; }
+  size_t size() const { return n_; }
+
+ private:
+  T* p_ = nullptr;
+  size_t n_ = 0;
+};
+
+template <class F>
+__global__ void for_each_kernel(uint32_t n, F f) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) f(i);
+}
+
+template <class T>
+__global__ void fill_kernel(T* p, size_t n, T v) {
+  const size_t i = blockIdx.x * static_cast<size_t>(blockDim.x) + threadIdx.x;
+  if (i < n) p[i] = v;
+}
+
+template <class T>
+__global__ void gather_kernel(T* __restrict__ dst, const T* __restrict__ src, const uint32_t* __restrict__ perm,
+                              uint32_t n) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) dst[i] = src[perm[i]];
+}
+
+__global__ inline void iota_kernel(uint32_t* p, uint32_t n) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) p[i] = i;
+}
+
+__global__ inline void cell_range_kernel(const uint32_t* __restrict__ keys, uint32_t n, uint32_t* cell_start,
+                                         uint32_t* cell_end) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const uint32_t k = keys[i];
+  if (i == 0 || keys[i - 1] != k) cell_start[k] = i;
+  if (i == n - 1 || keys[i + 1] != k) cell_end[k] = i + 1;
+}
+
+constexpr int kReduceThreads = 256;
+constexpr int kReduceBlocks = 512;
+
+template <class T, class F, class Op>
+__global__ void __launch_bounds__(kReduceThreads) reduce_kernel(uint32_t n, T init, F f, Op op, T* partial) {
+  __shared__ T s[kReduceThreads];
+  T local = init;
+  for (uint32_t i = blockIdx.x * blockDim.x + threadIdx.x; i < n; i += gridDim.x * blockDim.x) local = op(local, f(i));
+  s[threadIdx.x] = local;
+  __syncthreads();
+  for (int w = kReduceThreads / 2; w > 0; w >>= 1) {
+    if (threadIdx.x < w) s[threadIdx.x] = op(s[threadIdx.x], s[threadIdx.x + w]);
+    __syncthreads();
+  }
+  if (threadIdx.x == 0) partial[blockIdx.x] = s[0];
+}
+
+class CudaExec {
+ public:
+  template <class T>
+  using Buffer = DeviceBuffer<T>;
+
+  explicit CudaExec(int device) {
+    cuda_check(cudaSetDevice(device), "cudaSetDevice");
+    cuda_check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "cudaStreamCreate");
+  }
+  ~CudaExec() {
+    if (stream_) cudaStreamDestroy(stream_);
+  }
+  CudaExec(const CudaExec&) = delete;
+  CudaExec& operator=(const CudaExec&) = delete;
+
+  cudaStream_t stream() const { return stream_; }
+  void synchronize() { cuda_check(cudaStreamSynchronize(stream_), "cudaStreamSynchronize"); }
+
+  template <class T>
+  Buffer<T> alloc(size_t n) {
+    return Buffer<T>(n);
+  }
+  template <class T>
+  void upload(Buffer<T>& dst, const T* src, size_t n) {
+    cuda_check(cudaMemcpyAsync(dst.data(), src, n * sizeof(T), cudaMemcpyHostToDevice, stream_), "upload");
+    synchronize();
+  }
+  template <class T>
+  void download(T* dst, const Buffer<T>& src, size_t n) {
+    cuda_check(cudaMemcpyAsync(dst, src.data(), n * sizeof(T), cudaMemcpyDeviceToHost, stream_), "download");
+    synchronize();
+  }
+  template <class T>
+  void fill(Buffer<T>& b, size_t n, T value) {
+    if (!n) return;
+    fill_kernel<<<blocks(n), kThreads, 0, stream_>>>(b.data(), n, value);
+    check_launch("fill");
+  }
+
+  template <class F>
+  void for_each(uint32_t n, const F& f) {
+    if (!n) return;
+    for_each_kernel<<<blocks(n), kThreads, 0, stream_>>>(n, f);
+    check_launch("for_each");
+  }
+
+  template <class T, class F, class Op>
+  T reduce(uint32_t n, T init, const F& f, const Op& op) {
+    const size_t bytes = kReduceBlocks * sizeof(T);
+    if (reduce_bytes_ < bytes) {
+      reduce_buf_ = Buffer<unsigned char>(bytes);
+      reduce_bytes_ = bytes;
+    }
+    T* partial = reinterpret_cast<T*>(reduce_buf_.data());
+    reduce_kernel<<<kReduceBlocks, kReduceThreads, 0, stream_>>>(n, init, f, op, partial);
+    check_launch("reduce");
+    std::vector<T> host(kReduceBlocks);
+    cuda_check(cudaMemcpyAsync(host.data(), partial, bytes, cudaMemcpyDeviceToHost, stream_), "reduce copy");
+    synchronize();
+    T r = init;
+    for (const T& p : host) r = op(r, p);
+    return r;
+  }
+
+  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start,
+                  uint32_t* cell_end) {
+    if (sort_n_ < n) {
+      keys_alt_ = Buffer<uint32_t>(n);
+      iota_ = Buffer<uint32_t>(n);
+      sort_n_ = n;
+    }
+    iota_kernel<<<blocks(n), kThreads, 0, stream_>>>(iota_.data(), n);
+    check_launch("iota");
+    int end_bit = 1;
+    while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
+    size_t temp = 0;
+    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, keys, keys_alt_.data(), iota_.data(), perm, n, 0,
+                                               end_bit, stream_),
+               "SortPairs size");
+    if (temp > sort_temp_bytes_) {
+      sort_temp_ = Buffer<unsigned char>(temp);
+      sort_temp_bytes_ = temp;
+    }
+    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, keys, keys_alt_.data(), iota_.data(), perm,
+                                               n, 0, end_bit, stream_),
+               "SortPairs");
+    cuda_check(cudaMemcpyAsync(keys, keys_alt_.data(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_),
+               "keys copy");
+    cuda_check(cudaMemsetAsync(cell_start, 0, nkeys * sizeof(uint32_t), stream_), "memset");
+    cuda_check(cudaMemsetAsync(cell_end, 0, nkeys * sizeof(uint32_t), stream_), "memset");
+    cell_range_kernel<<<blocks(n), kThreads, 0, stream_>>>(keys, n, cell_start, cell_end);
+    check_launch("cell ranges");
+  }
+
+  template <class T>
+  void gather(T* dst, const T* src, const uint32_t* perm, uint32_t n) {
+    if (!n) return;
+    gather_kernel<<<blocks(n), kThreads, 0, stream_>>>(dst, src, perm, n);
+    check_launch("gather");
+  }
+
+ private:
+  static constexpr int kThreads = 128;
+  static unsigned blocks(size_t n) { return static_cast<unsigned>((n + kThreads - 1) / kThreads); }
+  static void check_launch(const char* what) { cuda_check(cudaGetLastError(), what); }
+
+  cudaStream_t stream_ = nullptr;
+  Buffer<unsigned char> reduce_buf_, sort_temp_;
+  size_t reduce_bytes_ = 0, sort_temp_bytes_ = 0;
+  Buffer<uint32_t> keys_alt_, iota_;
+  uint32_t sort_n_ = 0;
+};
+
+}  // namespace porosph

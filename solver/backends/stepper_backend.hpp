@@ -1,0 +1,30 @@
+#pragma once
+// Adapts a Stepper (one dimension, precision and Exec) to the Backend interface.
+#include "backends/backend.hpp"
+#include "sph/make_params.hpp"
+#include "sph/stepper.hpp"
+
+namespace porosph {
+
+template <int D, class Real, class Exec>
+class StepperBackend final : public Backend {
+ public:
+  StepperBackend(std::unique_ptr<Exec> exec, const PhysicsSetup& setup, std::string description)
+      : exec_(std::move(exec)),
+        stepper_(*exec_, make_grid<D, Real>(setup), make_sph_params<D, Real>(setup)),
+        description_(std::move(description)) {}
+
+  std::string description() const override { return description_; }
+  void upload(const ParticleSet& ps) override { stepper_.upload(ps); }
+  StepStats step(double dt) override { return stepper_.step(dt); }
+  StepStats stats() override { return stepper_.stats(); }
+  Totals totals() override { return stepper_.totals(); }
+  void download(ParticleSet& ps) override { stepper_.download(ps); }
+
+ private:
+  std::unique_ptr<Exec> exec_;
+  Stepper<D, Real, Exec> stepper_;
+  std::string description_;
+};
+
+}  // namespace porosph

@@ -1,0 +1,48 @@
+#pragma once
+// One spelling for functions that must compile for both the host and the GPU. The physics is written
+// once with this marker; the backends decide where it runs.
+#if defined(__CUDACC__)
+#define PSPH_HD __host__ __device__ __forceinline__
+#define PSPH_HD_NOINLINE __host__ __device__
+#else
+#define PSPH_HD inline
+#define PSPH_HD_NOINLINE
+#endif
+
+#if defined(__CUDA_ARCH__)
+#define PSPH_DEVICE_CODE 1
+#else
+#define PSPH_DEVICE_CODE 0
+#endif
+
+#include <cmath>
+#include <cstdint>
+
+namespace porosph {
+
+template <class T>
+PSPH_HD T min_of(T a, T b) {
+  return a < b ? a : b;
+}
+template <class T>
+PSPH_HD T max_of(T a, T b) {
+  return a < b ? b : a;
+}
+template <class T>
+PSPH_HD T square(T a) {
+  return a * a;
+}
+
+// sqrt/pow that pick the float or double device intrinsic by argument type.
+PSPH_HD float sqrt_of(float x) { return sqrtf(x); }
+PSPH_HD double sqrt_of(double x) { return sqrt(x); }
+PSPH_HD float pow_of(float x, float y) { return powf(x, y); }
+PSPH_HD double pow_of(double x, double y) { return pow(x, y); }
+PSPH_HD float cos_of(float x) { return cosf(x); }
+PSPH_HD double cos_of(double x) { return cos(x); }
+PSPH_HD float exp_of(float x) { return expf(x); }
+PSPH_HD double exp_of(double x) { return exp(x); }
+PSPH_HD float log_of(float x) { return logf(x); }
+PSPH_HD double log_of(double x) { return log(x); }
+
+}  // namespace porosph

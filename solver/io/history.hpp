@@ -1,0 +1,25 @@
+#pragma once
+// history.csv: one complete line per record (written with a single write and flushed), so a run that
+// dies leaves a file whose every line parses.
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace porosph {
+
+class HistoryWriter {
+ public:
+  HistoryWriter(const std::filesystem::path& path, const std::vector<std::string>& columns);
+  ~HistoryWriter();
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+  void write(const std::vector<double>& values);
+
+ private:
+  std::filesystem::path path_;
+  std::FILE* f_ = nullptr;
+  size_t ncol_;
+};
+
+}  // namespace porosph

@@ -1,0 +1,62 @@
+#pragma once
+// Uniform cell grid over the domain box. Cells are at least one kernel support wide, so a particle's
+// neighbours lie in its own and the 3^D - 1 adjacent cells. In a periodic direction the cell count
+// divides the period exactly, which makes the periodic image of a neighbour a whole-cell shift.
+#include "core/vec.hpp"
+
+namespace porosph {
+
+template <int D, class Real>
+struct CellGrid {
+  double origin[D];      // domain minimum corner
+  double length[D];      // domain extent
+  double cell_size[D];   // >= support radius
+  double inv_cell_size[D];
+  Real cell_size_r[D];   // the same in working precision, for pair shifts
+  int ncell[D];
+  uint32_t periodic_mask;  // bit d set: direction d is periodic
+  uint32_t total_cells;    // key value total_cells marks a particle outside the grid
+
+  PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
+
+  PSPH_HD uint32_t key_of(const int c[D]) const {
+    uint32_t k = static_cast<uint32_t>(c[D - 1]);
+    for (int d = D - 2; d >= 0; --d) k = k * static_cast<uint32_t>(ncell[d]) + static_cast<uint32_t>(c[d]);
+    return k;
+  }
+  PSPH_HD void cell_of_key(uint32_t k, int c[D]) const {
+    for (int d = 0; d < D; ++d) {
+      c[d] = static_cast<int>(k % static_cast<uint32_t>(ncell[d]));
+      k /= static_cast<uint32_t>(ncell[d]);
+    }
+  }
+
+  // Wraps a coordinate into [origin, origin + length) in a periodic direction.
+  PSPH_HD double wrap(double x, int d) const {
+    if (!periodic(d)) return x;
+    const double rel = x - origin[d];
+    if (rel >= 0.0 && rel < length[d]) return x;
+    double w = rel - length[d] * floor(rel / length[d]);
+    if (w >= length[d]) w -= length[d];  // floor rounding at the upper edge
+    return origin[d] + w;
+  }
+
+  // Cell coordinates of a (wrapped) position; false when it is outside the grid.
+  PSPH_HD bool cell_of(const double p[D], int c[D]) const {
+    bool inside = true;
+    for (int d = 0; d < D; ++d) {
+      const double s = (p[d] - origin[d]) * inv_cell_size[d];
+      int ci = static_cast<int>(floor(s));
+      if (ci < 0 || ci >= ncell[d] || !(s == s)) {
+        inside = false;
+        ci = 0;
+      }
+      c[d] = ci;
+    }
+    return inside;
+  }
+
+  PSPH_HD double cell_origin(int c, int d) const { return origin[d] + c * cell_size[d]; }
+};
+
+}  // namespace porosph

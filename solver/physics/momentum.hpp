@@ -1,0 +1,42 @@
+#pragma once
+// Pair terms of the momentum equation (PHYSICS.md §2, §3). Each returns the scalar that multiplies a
+// vector (grad_i W_ij or v_ij) in dv_i/dt; the interaction loop sums them.
+#include "physics/regularisation.hpp"
+
+namespace porosph {
+
+enum class PressureForm : int {
+  symmetric = 0,   // Monaghan 1992: -m_j (P_i/rho_i^2 + P_j/rho_j^2) grad_i W_ij
+  colagrossi = 1,  // Colagrossi & Landrini 2003: -m_j (P_i + P_j)/(rho_i rho_j) grad_i W_ij
+};
+
+// Coefficient of grad_i W_ij (already negative for repulsion).
+template <class Real>
+PSPH_HD Real pressure_pair(PressureForm form, Real m_j, Real p_i, Real p_j, Real rho_i, Real rho_j) {
+  if (form == PressureForm::colagrossi) return -m_j * (p_i + p_j) / (rho_i * rho_j);
+  return -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j));
+}
+
+// Morris, Fox & Zhu 1997, eq. (8), with mu = rho nu per particle:
+//   dv_i/dt += m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad_i W_ij) / (r_ij^2 + eta^2) v_ij
+// For one phase this is the seed's 4 nu / (rho_i + rho_j) form to first order in the density spread.
+// Coefficient of v_ij.
+template <class Real>
+PSPH_HD Real laminar_viscosity_pair(Real m_j, Real mu_i, Real mu_j, Real rho_i, Real rho_j, Real r_dot_gradw,
+                                    Real r2, Real eta2) {
+  return m_j * (mu_i + mu_j) / (rho_i * rho_j) * r_dot_gradw / regularised_r2(r2, eta2);
+}
+
+// Monaghan 1992 artificial viscosity:
+//   Pi_ij = -alpha cbar mu_ij / rhobar, mu_ij = h v_ij.r_ij / (r_ij^2 + eta^2), only when v_ij.r_ij < 0.
+// Coefficient of grad_i W_ij: -m_j Pi_ij.
+template <class Real>
+PSPH_HD Real artificial_viscosity_pair(Real alpha, Real h, Real m_j, Real c_i, Real c_j, Real rho_i, Real rho_j,
+                                       Real v_dot_r, Real r2, Real eta2) {
+  if (v_dot_r >= Real(0)) return Real(0);
+  const Real mu = h * v_dot_r / (r2 + eta2);
+  const Real pi_ij = -alpha * Real(0.5) * (c_i + c_j) * mu / (Real(0.5) * (rho_i + rho_j));
+  return -m_j * pi_ij;
+}
+
+}  // namespace porosph

@@ -1,0 +1,166 @@
+#include "run/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "backends/backend.hpp"
+#include "case/particle_builder.hpp"
+#include "io/atomic_file.hpp"
+#include "io/history.hpp"
+#include "io/particle_io.hpp"
+#include "io/pvd.hpp"
+#include "run/progress.hpp"
+
+namespace porosph {
+
+namespace {
+
+std::vector<double> output_schedule(const TimeControl& tc) {
+  std::set<double> t{0.0, tc.end};
+  if (tc.output_interval > 0)
+    for (int64_t k = 1;; ++k) {
+      const double x = k * tc.output_interval;
+      if (x >= tc.end * (1 - 1e-12)) break;
+      t.insert(x);
+    }
+  for (double x : tc.output_times) t.insert(x);
+  // merge instants closer than rounding
+  std::vector<double> out;
+  for (double x : t)
+    if (out.empty() || x - out.back() > 1e-12 * std::max(1.0, std::abs(x))) out.push_back(x);
+  return out;
+}
+
+std::string describe_bad_particle(const ParticleSet& ps, uint32_t id) {
+  if (id >= ps.size()) return "";
+  char buf[256];
+  std::snprintf(buf, sizeof buf, " (particle id %u at x = %.6g, y = %.6g, z = %.6g, |v| = %.4g, rho = %.6g)", id,
+                ps.pos[0][id], ps.pos[1][id], ps.pos[2][id],
+                std::sqrt(ps.vel[0][id] * ps.vel[0][id] + ps.vel[1][id] * ps.vel[1][id] + ps.vel[2][id] * ps.vel[2][id]),
+                ps.rho[id]);
+  return buf;
+}
+
+}  // namespace
+
+RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
+  using Clock = std::chrono::steady_clock;
+  const auto wall_start = Clock::now();
+  const PhysicsSetup& phys = cfg.physics;
+
+  ParticleSet ps = build_particles(cfg);
+  BackendOptions bo;
+  bo.device = opt.device.empty() ? cfg.device : opt.device;
+  bo.threads = opt.threads >= 0 ? opt.threads : cfg.threads;
+  std::unique_ptr<Backend> backend = make_backend(phys, bo);
+
+  RunSummary sum;
+  sum.output_dir = opt.output_dir.empty() ? cfg.output_dir : opt.output_dir;
+  sum.particles = ps.size();
+  sum.fluid = ps.count(Kind::fluid);
+  sum.wall = ps.count(Kind::wall);
+  ensure_writable_directory(sum.output_dir);
+
+  if (!opt.quiet)
+    std::fprintf(stderr, "porosph: case '%s' (%dD): %zu particles (%zu fluid, %zu wall), dp = %g, h = %g\n"
+                         "porosph: backend %s; output in %s\n",
+                 cfg.name.c_str(), phys.dim, sum.particles, sum.fluid, sum.wall, phys.dp, phys.h,
+                 backend->description().c_str(), sum.output_dir.string().c_str());
+
+  backend->upload(ps);
+
+  PvdSeries pvd(sum.output_dir / "series.pvd");
+  std::vector<std::string> cols{"time", "step", "dt", "kinetic_energy"};
+  for (const auto& p : phys.phases) cols.push_back("mass_" + p.name);
+  for (int d = 0; d < phys.dim; ++d) cols.push_back(std::string("momentum_") + "xyz"[d]);
+  HistoryWriter history(sum.output_dir / "history.csv", cols);
+
+  const std::vector<double> schedule = output_schedule(cfg.time);
+  size_t next_out = 0;
+  int frame = 0;
+  auto write_output = [&](double t) {
+    backend->download(ps);
+    char name[64];
+    std::snprintf(name, sizeof name, "particles_%04d.vtu", frame++);
+    write_vtu(sum.output_dir / name, particles_to_vtu(ps, phys));
+    pvd.add(t, name);
+  };
+  auto write_history = [&](double t, uint64_t step, double dt) {
+    const Totals tot = backend->totals();
+    std::vector<double> row{t, static_cast<double>(step), dt, tot.kinetic};
+    for (size_t p = 0; p < phys.phases.size(); ++p) row.push_back(tot.mass[p]);
+    for (int d = 0; d < phys.dim; ++d) row.push_back(tot.momentum[d]);
+    history.write(row);
+  };
+  auto fail = [&](const std::string& what, double t, uint64_t step, uint32_t bad_id) {
+    // Keep what is written; add the state at failure for inspection.
+    std::string where;
+    try {
+      backend->download(ps);
+      where = describe_bad_particle(ps, bad_id);
+      write_vtu(sum.output_dir / "failure.vtu", particles_to_vtu(ps, phys));
+    } catch (const std::exception&) {
+    }
+    char buf[256];
+    std::snprintf(buf, sizeof buf, " at step %llu, t = %.9g", static_cast<unsigned long long>(step), t);
+    throw SimulationError(what + buf + where + "; state written to " + (sum.output_dir / "failure.vtu").string());
+  };
+
+  double t = 0;
+  uint64_t step = 0;
+  StepStats st = backend->stats();
+  if (st.non_finite) fail("the initial state holds NaN or Inf", t, step, st.first_bad_id);
+  if (st.lost) fail(std::to_string(st.lost) + " particles lie outside the domain", t, step, st.first_bad_id);
+  if (next_out < schedule.size() && schedule[next_out] <= 0) {
+    write_output(0.0);
+    ++next_out;
+  }
+  write_history(0.0, 0, 0.0);
+
+  const double h = phys.h, c_max = phys.max_c0(), nu_max = phys.laminar ? phys.max_nu() : 0.0;
+  double dt_first = 0;
+  Progress progress(cfg.time.end, opt.quiet);
+  while (next_out < schedule.size()) {
+    double dt = cfg.time.dt_fixed > 0
+                    ? cfg.time.dt_fixed
+                    : stable_timestep(cfg.time.limits, h, c_max, std::sqrt(st.v_max2), std::sqrt(st.a_max2), nu_max);
+    if (!(dt > 0) || !std::isfinite(dt)) fail("the time step is not a positive number", t, step, st.first_bad_id);
+    if (dt_first == 0) dt_first = dt;
+    if (dt < 1e-6 * dt_first) fail("the time step collapsed (dt = " + std::to_string(dt) + ")", t, step, 0xFFFFFFFFu);
+    // Land exactly on output times, and avoid a sliver of a step just before one.
+    const double target = schedule[next_out];
+    bool hit = false;
+    if (t + dt >= target * (1 - 1e-12) - 1e-300) {
+      dt = target - t;
+      hit = true;
+    } else if (t + 1.5 * dt > target) {
+      dt = 0.5 * (target - t);
+    }
+    st = backend->step(dt);
+    t = hit ? target : t + dt;
+    ++step;
+    if (st.non_finite) fail("the solution became NaN or Inf (blow-up; try a smaller dt or cfl)", t, step, st.first_bad_id);
+    if (st.lost) fail(std::to_string(st.lost) + " particles left the domain", t, step, st.first_bad_id);
+    if (hit) {
+      write_output(t);
+      ++next_out;
+    }
+    if (hit || step % static_cast<uint64_t>(cfg.time.history_every) == 0) write_history(t, step, dt);
+    progress.update(t, step, dt, sum.particles, hit && next_out == schedule.size());
+  }
+  progress.finish();
+  sum.steps = step;
+  sum.time = t;
+  sum.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  if (!opt.quiet)
+    std::fprintf(stderr, "porosph: done: %llu steps to t = %g in %.1f s (%.3g particle-steps/s); %d outputs in %s\n",
+                 static_cast<unsigned long long>(sum.steps), sum.time, sum.wall_seconds,
+                 sum.steps * static_cast<double>(sum.particles) / sum.wall_seconds, frame,
+                 pvd.path().string().c_str());
+  return sum;
+}
+
+}  // namespace porosph

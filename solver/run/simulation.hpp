@@ -1,0 +1,33 @@
+#pragma once
+// The run driver: builds particles, picks the backend, advances in time, writes outputs.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include "case/case_config.hpp"
+
+namespace porosph {
+
+struct RunOptions {
+  std::string device;                // empty: the case's choice
+  int threads = -1;                  // -1: the case's choice
+  std::filesystem::path output_dir;  // empty: the case's choice
+  bool quiet = false;
+};
+
+// The run stopped because the simulation went wrong (NaN, particles lost, dt collapse).
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct RunSummary {
+  uint64_t steps = 0;
+  double time = 0, wall_seconds = 0;
+  size_t particles = 0, fluid = 0, wall = 0;
+  std::filesystem::path output_dir;
+};
+
+RunSummary run_case(const CaseConfig& config, const RunOptions& options);
+
+}  // namespace porosph

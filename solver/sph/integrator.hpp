@@ -1,0 +1,46 @@
+#pragma once
+// Time integration: a symplectic split step with two neighbour sweeps on the same neighbour lists.
+//   rho^{n+1} = rho^n + dt drho/dt(r^n, v^n)            continuity pass, then DensityUpdate
+//   walls from (rho^{n+1}, v^n)                          wall pass (Adami)
+//   v^{n+1}   = v^n + dt dv/dt(r^n, v^n, rho^{n+1})     momentum pass, then Advance
+//   r^{n+1}   = r^n + dt (v^{n+1} + XSPH correction)     Advance; walls move with their group velocity
+// Density and velocity, which carry the sound waves, are updated one after the other (a symplectic
+// Euler pairing, stable for c dt / h below ~1); evaluating both from one state, as a single-sweep
+// kick-drift-kick does, amplifies sound waves every step.
+#include "sph/particle_view.hpp"
+#include "sph/sph_params.hpp"
+
+namespace porosph {
+
+template <int D, class Real>
+struct DensityUpdateFunctor {
+  ParticleView<D, Real> p;
+  Real dt;
+
+  PSPH_HD void operator()(uint32_t i) const {
+    if (Tag::is_fluid(p.tag[i])) p.rho[i] += dt * p.drho[i];
+  }
+};
+
+template <int D, class Real>
+struct AdvanceFunctor {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+  double dt;
+
+  PSPH_HD void operator()(uint32_t i) const {
+    const uint32_t t = p.tag[i];
+    if (Tag::is_fluid(t)) {
+      for (int d = 0; d < D; ++d) {
+        const Real v = p.vel[d][i] + static_cast<Real>(dt) * p.acc[d][i];
+        p.vel[d][i] = v;
+        p.pos[d][i] += dt * static_cast<double>(s.xsph ? v + p.xsph[d][i] : v);
+      }
+    } else {
+      const auto& g = s.group[Tag::group(t)];
+      for (int d = 0; d < D; ++d) p.pos[d][i] += dt * static_cast<double>(g.velocity[d]);
+    }
+  }
+};
+
+}  // namespace porosph

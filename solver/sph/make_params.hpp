@@ -1,0 +1,80 @@
+#pragma once
+// PhysicsSetup -> the POD structs that functors carry (host only).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sph/physics_setup.hpp"
+#include "sph/sph_params.hpp"
+
+namespace porosph {
+
+template <int D, class Real>
+SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
+  if (static_cast<int>(s.phases.size()) > kMaxPhases)
+    throw std::invalid_argument("at most " + std::to_string(kMaxPhases) + " phases are supported");
+  if (static_cast<int>(s.groups.size()) > kMaxGroups)
+    throw std::invalid_argument("at most " + std::to_string(kMaxGroups) + " wall groups are supported");
+  SphParams<D, Real> p{};
+  p.kernel = Wendland<D, Real>::make(static_cast<Real>(s.h));
+  p.h = static_cast<Real>(s.h);
+  p.eta2 = static_cast<Real>(s.eta2());
+  const double B = s.use_shared_B ? s.shared_B() : 0.0;
+  p.n_phases = static_cast<int>(s.phases.size());
+  for (int i = 0; i < p.n_phases; ++i) {
+    const auto& ph = s.phases[i];
+    p.phase[i].eos = TaitEos<Real>::make(ph.rho0, ph.c0, ph.gamma, B, s.background_pressure);
+    p.phase[i].nu = static_cast<Real>(ph.nu);
+  }
+  p.n_groups = static_cast<int>(s.groups.size());
+  for (int g = 0; g < p.n_groups; ++g)
+    for (int d = 0; d < D; ++d) {
+      p.group[g].velocity[d] = static_cast<Real>(s.groups[g].velocity[d]);
+      p.group[g].acceleration[d] = Real(0);
+    }
+  for (int d = 0; d < D; ++d) p.gravity[d] = static_cast<Real>(s.gravity[d]);
+  p.pressure_form = s.pressure_form;
+  p.continuity_form = s.continuity_form;
+  p.laminar = s.laminar;
+  p.artificial = s.artificial_alpha > 0;
+  p.artificial_alpha = static_cast<Real>(s.artificial_alpha);
+  p.xsph = s.xsph_eps > 0;
+  p.xsph_eps = static_cast<Real>(s.xsph_eps);
+  p.density_diffusion = s.density_diffusion;
+  p.delta_h_c0 = static_cast<Real>(s.delta * s.h * s.max_c0());
+  return p;
+}
+
+template <int D, class Real>
+CellGrid<D, Real> make_grid(const PhysicsSetup& s) {
+  CellGrid<D, Real> g{};
+  const double support = s.support();
+  double total = 1;
+  g.periodic_mask = 0;
+  for (int d = 0; d < D; ++d) {
+    const double L = s.domain_max[d] - s.domain_min[d];
+    g.origin[d] = s.domain_min[d];
+    g.length[d] = L;
+    if (s.periodic[d]) {
+      const int n = static_cast<int>(std::floor(L / support * (1 + 1e-12)));
+      if (n < 3)
+        throw std::invalid_argument("periodic direction " + std::string(1, "xyz"[d]) + " is " + std::to_string(L) +
+                                    " long but must span at least 3 kernel supports (3 x 2h = " +
+                                    std::to_string(3 * support) + ")");
+      g.ncell[d] = n;
+      g.cell_size[d] = L / n;
+      g.periodic_mask |= 1u << d;
+    } else {
+      g.ncell[d] = static_cast<int>(std::floor(L / support)) + 1;
+      g.cell_size[d] = support;
+    }
+    g.inv_cell_size[d] = 1.0 / g.cell_size[d];
+    g.cell_size_r[d] = static_cast<Real>(g.cell_size[d]);
+    total *= g.ncell[d];
+  }
+  if (total > 4.0e9) throw std::invalid_argument("the domain holds too many cells (" + std::to_string(total) + ")");
+  g.total_cells = static_cast<uint32_t>(total);
+  return g;
+}
+
+}  // namespace porosph

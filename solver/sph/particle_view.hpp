@@ -1,0 +1,36 @@
+#pragma once
+// Raw, non-owning pointers to a backend's particle arrays (structure of arrays). Functors hold one by
+// value; the backend that owns the memory fills it in.
+#include "neighbours/cell_grid.hpp"
+
+namespace porosph {
+
+template <int D, class Real>
+struct ParticleView {
+  uint32_t n = 0;
+  double* pos[D];    // authoritative positions, double on every backend
+  Real* rel[D];      // position relative to the corner of its cell, in working precision
+  Real* vel[D];      // fluid: velocity; wall: ghost velocity after the wall pass
+  Real* acc[D];      // dv/dt from the last interaction pass
+  Real* xsph[D];     // XSPH velocity correction (null unless XSPH is on)
+  Real* rho;
+  Real* drho;        // drho/dt from the last interaction pass
+  Real* mass;
+  uint32_t* tag;     // Tag: kind, phase, group
+  uint32_t* key;     // cell key (sorted)
+  uint32_t* id;      // stable particle id
+  const uint32_t* cell_start;
+  const uint32_t* cell_end;
+  CellGrid<D, Real> grid;
+
+  PSPH_HD static Vec<Real, D> load(Real* const a[D], uint32_t i) {
+    Vec<Real, D> v;
+    for (int d = 0; d < D; ++d) v[d] = a[d][i];
+    return v;
+  }
+  PSPH_HD static void store(Real* const a[D], uint32_t i, const Vec<Real, D>& v) {
+    for (int d = 0; d < D; ++d) a[d][i] = v[d];
+  }
+};
+
+}  // namespace porosph

@@ -1,0 +1,66 @@
+#pragma once
+// The physical set-up in plain doubles, independent of dimension and precision: what a case file
+// describes. make_sph_params / make_grid turn it into what the functors of one backend use.
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "physics/continuity.hpp"
+#include "physics/density_diffusion.hpp"
+#include "physics/momentum.hpp"
+#include "physics/timestep.hpp"
+
+namespace porosph {
+
+struct PhaseSetup {
+  std::string name;
+  double rho0 = 1000, c0 = 10, gamma = 7, nu = 0;
+};
+
+struct WallGroupSetup {
+  std::string name;
+  double velocity[3] = {0, 0, 0};
+};
+
+struct PhysicsSetup {
+  int dim = 2;
+  double dp = 0, h = 0;
+  double domain_min[3] = {0, 0, 0}, domain_max[3] = {0, 0, 0};
+  bool periodic[3] = {false, false, false};
+
+  std::vector<PhaseSetup> phases;
+  bool use_shared_B = false;  // one B for all phases (the seed's multiphase choice)
+  double background_pressure = 0;
+  std::vector<WallGroupSetup> groups;
+  double gravity[3] = {0, 0, 0};
+
+  PressureForm pressure_form = PressureForm::symmetric;
+  ContinuityForm continuity_form = ContinuityForm::standard;
+  bool laminar = true;
+  double artificial_alpha = 0;  // 0: off
+  double xsph_eps = 0;          // 0: off
+  DensityDiffusion density_diffusion = DensityDiffusion::none;
+  double delta = 0.1;
+
+  double support() const { return 2.0 * h; }
+  double eta2() const { return 0.01 * h * h; }
+  // With shared_B every phase gets the largest c0^2 rho0 / gamma; its sound speed follows from it.
+  double shared_B() const {
+    double B = 0;
+    for (const auto& p : phases) B = std::max(B, p.c0 * p.c0 * p.rho0 / p.gamma);
+    return B;
+  }
+  double max_c0() const {
+    double c = 0;
+    for (const auto& p : phases) c = std::max(c, use_shared_B ? std::sqrt(p.gamma * shared_B() / p.rho0) : p.c0);
+    return c;
+  }
+  double max_nu() const {
+    double m = 0;
+    for (const auto& p : phases) m = p.nu > m ? p.nu : m;
+    return m;
+  }
+};
+
+}  // namespace porosph

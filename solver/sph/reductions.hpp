@@ -1,0 +1,62 @@
+#pragma once
+// Per-particle contributions to StepStats and Totals; the backend reduces them.
+#include "sph/particle_view.hpp"
+#include "sph/step_stats.hpp"
+
+namespace porosph {
+
+template <int D, class Real>
+struct StepStatsFunctor {
+  ParticleView<D, Real> p;
+
+  PSPH_HD StepStats operator()(uint32_t i) const {
+    StepStats s;
+    if (p.key[i] == p.grid.total_cells) {
+      s.lost = 1;
+      s.first_bad_id = p.id[i];
+    }
+    if (!Tag::is_fluid(p.tag[i])) return s;
+    double v2 = 0, a2 = 0;
+    bool finite = true;
+    for (int d = 0; d < D; ++d) {
+      const double v = p.vel[d][i], a = p.acc[d][i], x = p.pos[d][i];
+      v2 += v * v;
+      a2 += a * a;
+      finite = finite && (x - x == 0.0);
+    }
+    const double r = p.rho[i];
+    finite = finite && (v2 - v2 == 0.0) && (a2 - a2 == 0.0) && (r - r == 0.0);
+    if (!finite) {
+      s.non_finite = 1;
+      if (p.id[i] < s.first_bad_id) s.first_bad_id = p.id[i];
+      return s;
+    }
+    s.v_max2 = v2;
+    s.a_max2 = a2;
+    s.rho_min = s.rho_max = r;
+    return s;
+  }
+};
+
+template <int D, class Real>
+struct TotalsFunctor {
+  ParticleView<D, Real> p;
+
+  PSPH_HD Totals operator()(uint32_t i) const {
+    Totals t;
+    const uint32_t tag = p.tag[i];
+    if (!Tag::is_fluid(tag)) return t;
+    const double m = p.mass[i];
+    double v2 = 0;
+    for (int d = 0; d < D; ++d) {
+      const double v = p.vel[d][i];
+      v2 += v * v;
+      t.momentum[d] = m * v;
+    }
+    t.kinetic = 0.5 * m * v2;
+    t.mass[Tag::phase(tag)] = m;
+    return t;
+  }
+};
+
+}  // namespace porosph

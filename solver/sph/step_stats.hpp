@@ -1,0 +1,49 @@
+#pragma once
+// Per-step reductions: what the time-step control and the blow-up checks need, and the totals that go
+// to history.csv.
+#include "core/particle_tag.hpp"
+
+namespace porosph {
+
+struct StepStats {
+  double v_max2 = 0, a_max2 = 0;
+  double rho_min = 1e300, rho_max = -1e300;
+  uint32_t non_finite = 0;  // fluid particles with NaN/Inf in position, velocity or density
+  uint32_t lost = 0;        // particles outside the grid in a non-periodic direction
+  uint32_t first_bad_id = 0xFFFFFFFFu;
+
+  PSPH_HD static StepStats combine(const StepStats& a, const StepStats& b) {
+    StepStats r;
+    r.v_max2 = a.v_max2 > b.v_max2 ? a.v_max2 : b.v_max2;
+    r.a_max2 = a.a_max2 > b.a_max2 ? a.a_max2 : b.a_max2;
+    r.rho_min = a.rho_min < b.rho_min ? a.rho_min : b.rho_min;
+    r.rho_max = a.rho_max > b.rho_max ? a.rho_max : b.rho_max;
+    r.non_finite = a.non_finite + b.non_finite;
+    r.lost = a.lost + b.lost;
+    r.first_bad_id = a.first_bad_id < b.first_bad_id ? a.first_bad_id : b.first_bad_id;
+    return r;
+  }
+};
+
+struct Totals {
+  double kinetic = 0;
+  double mass[kMaxPhases] = {};
+  double momentum[3] = {};
+
+  PSPH_HD static Totals combine(const Totals& a, const Totals& b) {
+    Totals r;
+    r.kinetic = a.kinetic + b.kinetic;
+    for (int p = 0; p < kMaxPhases; ++p) r.mass[p] = a.mass[p] + b.mass[p];
+    for (int d = 0; d < 3; ++d) r.momentum[d] = a.momentum[d] + b.momentum[d];
+    return r;
+  }
+};
+
+struct CombineStats {
+  PSPH_HD StepStats operator()(const StepStats& a, const StepStats& b) const { return StepStats::combine(a, b); }
+};
+struct CombineTotals {
+  PSPH_HD Totals operator()(const Totals& a, const Totals& b) const { return Totals::combine(a, b); }
+};
+
+}  // namespace porosph

@@ -1,0 +1,177 @@
+#pragma once
+// The SPH time step, written once for every backend. An Exec (OmpExec, CudaExec) supplies memory,
+// parallel loops, reductions and the cell sort; the functors in this folder supply the physics.
+#include <stdexcept>
+#include <utility>
+
+#include "sph/cell_keys.hpp"
+#include "sph/integrator.hpp"
+#include "sph/continuity_pass.hpp"
+#include "sph/momentum_pass.hpp"
+#include "sph/particle_set.hpp"
+#include "sph/reductions.hpp"
+#include "sph/wall_pass.hpp"
+
+namespace porosph {
+
+template <int D, class Real, class Exec>
+class Stepper {
+ public:
+  template <class T>
+  using Buf = typename Exec::template Buffer<T>;
+
+  Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params)
+      : exec_(exec), grid_(grid), params_(params) {}
+
+  void set_params(const SphParams<D, Real>& params) { params_ = params; }
+  const SphParams<D, Real>& params() const { return params_; }
+  uint32_t size() const { return n_; }
+
+  // Uploads particles (any order) and computes the derivatives of the initial state.
+  void upload(const ParticleSet& ps) {
+    n_ = static_cast<uint32_t>(ps.size());
+    std::vector<Real> tmp(n_);
+    auto up_real = [&](Buf<Real>& b, const std::vector<double>& src) {
+      for (uint32_t i = 0; i < n_; ++i) tmp[i] = static_cast<Real>(src[i]);
+      exec_.upload(b, tmp.data(), n_);
+    };
+    for (int d = 0; d < D; ++d) {
+      pos_[d] = exec_.template alloc<double>(n_);
+      exec_.upload(pos_[d], ps.pos[d].data(), n_);
+      rel_[d] = exec_.template alloc<Real>(n_);
+      vel_[d] = exec_.template alloc<Real>(n_);
+      up_real(vel_[d], ps.vel[d]);
+      acc_[d] = exec_.template alloc<Real>(n_);
+      if (params_.xsph) xsph_[d] = exec_.template alloc<Real>(n_);
+    }
+    rho_ = exec_.template alloc<Real>(n_);
+    up_real(rho_, ps.rho);
+    mass_ = exec_.template alloc<Real>(n_);
+    up_real(mass_, ps.mass);
+    drho_ = exec_.template alloc<Real>(n_);
+    tag_ = exec_.template alloc<uint32_t>(n_);
+    exec_.upload(tag_, ps.tag.data(), n_);
+    id_ = exec_.template alloc<uint32_t>(n_);
+    exec_.upload(id_, ps.id.data(), n_);
+    key_ = exec_.template alloc<uint32_t>(n_);
+    perm_ = exec_.template alloc<uint32_t>(n_);
+    cell_start_ = exec_.template alloc<uint32_t>(grid_.total_cells + 1);
+    cell_end_ = exec_.template alloc<uint32_t>(grid_.total_cells + 1);
+    tmp_d_ = exec_.template alloc<double>(n_);
+    tmp_r_ = exec_.template alloc<Real>(n_);
+    tmp_u_ = exec_.template alloc<uint32_t>(n_);
+    for (int d = 0; d < D; ++d) exec_.fill(acc_[d], n_, Real(0));
+    exec_.fill(drho_, n_, Real(0));
+    if (params_.xsph)
+      for (int d = 0; d < D; ++d) exec_.fill(xsph_[d], n_, Real(0));
+    rebuild();
+  }
+
+  // One step of size dt (see sph/integrator.hpp).
+  StepStats step(double dt) {
+    const auto v = view();
+    exec_.for_each(n_, ContinuityFunctor<D, Real>{v, params_});
+    exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
+    exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
+    exec_.for_each(n_, MomentumFunctor<D, Real>{v, params_});
+    exec_.for_each(n_, AdvanceFunctor<D, Real>{v, params_, dt});
+    rebuild();
+    return stats();
+  }
+
+  StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view()}, CombineStats{}); }
+  Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
+
+  // Copies the state back in id order.
+  void download(ParticleSet& ps) {
+    ps.dim = D;
+    std::vector<uint32_t> id(n_), tag(n_);
+    exec_.download(id.data(), id_, n_);
+    exec_.download(tag.data(), tag_, n_);
+    std::vector<double> dbuf(n_);
+    std::vector<Real> rbuf(n_);
+    auto place = [&](std::vector<double>& dst, auto& src_host) {
+      dst.assign(n_, 0.0);
+      for (uint32_t i = 0; i < n_; ++i) dst[id[i]] = static_cast<double>(src_host[i]);
+    };
+    for (int d = 0; d < 3; ++d) {
+      if (d < D) {
+        exec_.download(dbuf.data(), pos_[d], n_);
+        place(ps.pos[d], dbuf);
+        exec_.download(rbuf.data(), vel_[d], n_);
+        place(ps.vel[d], rbuf);
+      } else {
+        ps.pos[d].assign(n_, 0.0);
+        ps.vel[d].assign(n_, 0.0);
+      }
+    }
+    exec_.download(rbuf.data(), rho_, n_);
+    place(ps.rho, rbuf);
+    exec_.download(rbuf.data(), mass_, n_);
+    place(ps.mass, rbuf);
+    ps.tag.assign(n_, 0);
+    ps.id.resize(n_);
+    for (uint32_t i = 0; i < n_; ++i) {
+      ps.tag[id[i]] = tag[i];
+      ps.id[i] = i;
+    }
+  }
+
+  ParticleView<D, Real> view() {
+    ParticleView<D, Real> v;
+    v.n = n_;
+    for (int d = 0; d < D; ++d) {
+      v.pos[d] = pos_[d].data();
+      v.rel[d] = rel_[d].data();
+      v.vel[d] = vel_[d].data();
+      v.acc[d] = acc_[d].data();
+      v.xsph[d] = params_.xsph ? xsph_[d].data() : nullptr;
+    }
+    v.rho = rho_.data();
+    v.drho = drho_.data();
+    v.mass = mass_.data();
+    v.tag = tag_.data();
+    v.key = key_.data();
+    v.id = id_.data();
+    v.cell_start = cell_start_.data();
+    v.cell_end = cell_end_.data();
+    v.grid = grid_;
+    return v;
+  }
+
+ private:
+  // Cell keys, sort by cell, reorder particle data, cell ranges.
+  void rebuild() {
+    exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
+    exec_.sort_cells(n_, grid_.total_cells + 1, key_.data(), perm_.data(), cell_start_.data(), cell_end_.data());
+    for (int d = 0; d < D; ++d) {
+      permute(pos_[d], tmp_d_);
+      permute(rel_[d], tmp_r_);
+      permute(vel_[d], tmp_r_);
+    }
+    permute(rho_, tmp_r_);
+    permute(mass_, tmp_r_);
+    permute(tag_, tmp_u_);
+    permute(id_, tmp_u_);
+  }
+
+  template <class T>
+  void permute(Buf<T>& a, Buf<T>& tmp) {
+    exec_.gather(tmp.data(), a.data(), perm_.data(), n_);
+    std::swap(a, tmp);
+  }
+
+  Exec& exec_;
+  CellGrid<D, Real> grid_;
+  SphParams<D, Real> params_;
+  uint32_t n_ = 0;
+  Buf<double> pos_[D];
+  Buf<Real> rel_[D], vel_[D], acc_[D], xsph_[D];
+  Buf<Real> rho_, drho_, mass_;
+  Buf<uint32_t> tag_, id_, key_, perm_, cell_start_, cell_end_;
+  Buf<double> tmp_d_;
+  Buf<Real> tmp_r_;
+  Buf<uint32_t> tmp_u_;
+};
+
+}  // namespace porosph

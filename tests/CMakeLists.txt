@@ -1,0 +1,48 @@
+# Test suite: GoogleTest executables registered with ctest under labels
+#   unit        fast checks of single pieces
+#   validation  physics against analytic solutions at test resolution (CPU backend)
+#   gpu         the same validation on the CUDA backend (needs a GPU; excluded in CI)
+#   endtoend    the porosph executable and its outputs read by meshio and VTK
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  # The GPU machine has no Debian googletest package: use a source tree carried along.
+  set(POROSPH_GTEST_SOURCE "/usr/src/googletest" CACHE PATH "GoogleTest source tree used when no package is found")
+  if(NOT EXISTS ${POROSPH_GTEST_SOURCE}/CMakeLists.txt)
+    message(FATAL_ERROR "GoogleTest not found: install libgtest-dev or set POROSPH_GTEST_SOURCE")
+  endif()
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${POROSPH_GTEST_SOURCE} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  add_library(GTest::gtest_main ALIAS gtest_main)
+endif()
+
+add_library(porosph_test_support STATIC support/test_support.cpp)
+target_include_directories(porosph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(porosph_test_support PUBLIC porosph_core GTest::gtest_main PRIVATE porosph_warnings)
+target_compile_definitions(porosph_test_support PRIVATE POROSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(unit_tests
+  unit/test_kernel.cpp
+  unit/test_eos.cpp
+  unit/test_neighbours.cpp
+  unit/test_case_reader.cpp
+  unit/test_vtu.cpp
+  unit/test_operators.cpp)
+target_link_libraries(unit_tests PRIVATE porosph_test_support porosph_warnings)
+add_test(NAME unit COMMAND unit_tests)
+set_tests_properties(unit PROPERTIES LABELS unit)
+
+add_executable(validation_tests
+  validation/test_rest_box.cpp
+  validation/test_channel_flows.cpp)
+target_link_libraries(validation_tests PRIVATE porosph_test_support porosph_warnings)
+add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*)
+set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 900)
+add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*)
+set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
+
+# End to end: the executable, exit codes, and outputs opened by meshio and VTK (Debian's python3).
+set(POROSPH_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with meshio, vtk, numpy (Debian's)")
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_FILE:porosph>)
+add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
+                                       ${POROSPH_SYSTEM_PYTHON})
+set_tests_properties(cli outputs_readable PROPERTIES LABELS endtoend)

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The porosph command line: version, help, and the documented exit codes for bad input.
+set -u
+porosph="$1"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+check() {  # check NAME EXPECTED_CODE PATTERN -- command...
+  local name=$1 want=$2 pattern=$3
+  shift 4
+  "$@" >"$tmp/out" 2>&1
+  local got=$?
+  if [ "$got" != "$want" ]; then echo "FAIL $name: exit $got, expected $want"; cat "$tmp/out"; fail=1; return; fi
+  if ! grep -q -- "$pattern" "$tmp/out"; then echo "FAIL $name: output lacks '$pattern'"; cat "$tmp/out"; fail=1; return; fi
+  echo "ok   $name"
+}
+check version 0 "porosph 0" -- "$porosph" --version
+check help 0 "run" -- "$porosph" --help
+check run-help 0 "--device" -- "$porosph" run --help
+check no-command 2 "" -- "$porosph"
+check bad-option 2 "" -- "$porosph" run --nonsense
+check missing-case 3 "case file not found" -- "$porosph" run "$tmp/nowhere"
+mkdir -p "$tmp/bad"
+printf '[case]\ndimension = 4\n' >"$tmp/bad/case.toml"
+check bad-case 3 "case.dimension" -- "$porosph" run "$tmp/bad"
+check bad-device 2 "" -- "$porosph" run "$tmp/bad" --device tpu
+cat >"$tmp/ok.toml" <<'CASE'
+[case]
+dimension = 2
+[domain]
+min = [0.0, 0.0]
+max = [0.02, 0.02]
+periodic = ["x", "y"]
+[particles]
+dp = 0.001
+[[phases]]
+name = "water"
+rho0 = 1000.0
+c0 = 10.0
+nu = 1e-6
+[[fluid]]
+box = { min = [0.0, 0.0], max = [0.02, 0.02] }
+[time]
+end = 0.0001
+CASE
+chmod 0555 "$tmp" 2>/dev/null
+if [ "$(id -u)" != 0 ]; then
+  check unwritable-output 5 "not writable" -- "$porosph" run "$tmp/ok.toml" --output "$tmp/out-ro"
+fi
+chmod 0755 "$tmp"
+check runs 0 "done" -- "$porosph" run "$tmp/ok.toml" --output "$tmp/o1"
+check output-file-in-the-way 5 "cannot create output directory" -- bash -c "touch '$tmp/file'; '$porosph' run '$tmp/ok.toml' --output '$tmp/file/x'"
+if ! "$porosph" --version | grep -q cuda; then
+  check no-cuda 6 "without the CUDA backend" -- "$porosph" run "$tmp/ok.toml" --device cuda --output "$tmp/o2"
+fi
+exit $fail

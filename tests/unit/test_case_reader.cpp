@@ -1,0 +1,161 @@
+// case.toml: a valid case reads; every kind of bad input is refused with a message naming the file,
+// the key and (where the value exists) its line, before any particle is made.
+#include <gtest/gtest.h>
+
+#include "case/case_config.hpp"
+#include "case/particle_builder.hpp"
+#include "support/test_support.hpp"
+
+using namespace porosph;
+using porosph::test::TempDir;
+
+namespace {
+
+const char* kValid = R"([case]
+dimension = 2
+
+[domain]
+min = [0.0, 0.0]
+max = [1.0, 1.0]
+periodic = ["x"]
+
+[particles]
+dp = 0.05
+
+[[phases]]
+name = "water"
+rho0 = 1000
+c0 = 10.0
+nu = 1e-6
+
+[[fluid]]
+box = { min = [0.0, 0.0], max = [1.0, 0.5] }
+
+[time]
+end = 0.1
+)";
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in the case";
+  return s.replace(at, from.size(), to);
+}
+
+// Reads the text as a case and returns the error message ("" if it was accepted).
+std::string error_of(const std::string& text) {
+  TempDir dir("case");
+  dir.write("case.toml", text);
+  try {
+    read_case(dir.path());
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expect_error(const std::string& text, const std::vector<std::string>& parts) {
+  const std::string msg = error_of(text);
+  ASSERT_FALSE(msg.empty()) << "accepted:\n" << text;
+  EXPECT_NE(msg.find("case.toml"), std::string::npos) << msg;
+  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' missing from:\n" << msg;
+}
+
+}  // namespace
+
+TEST(CaseReader, ValidCaseReads) {
+  TempDir dir("case");
+  dir.write("case.toml", kValid);
+  const CaseConfig c = read_case(dir.path());
+  EXPECT_EQ(c.physics.dim, 2);
+  EXPECT_DOUBLE_EQ(c.physics.dp, 0.05);
+  EXPECT_DOUBLE_EQ(c.physics.h, 0.1);  // default h = 2 dp
+  EXPECT_TRUE(c.physics.periodic[0]);
+  EXPECT_FALSE(c.physics.periodic[1]);
+  ASSERT_EQ(c.physics.phases.size(), 1u);
+  EXPECT_DOUBLE_EQ(c.physics.phases[0].rho0, 1000.0);  // integer accepted as a number
+  const ParticleSet ps = build_particles(c);
+  EXPECT_EQ(ps.count(Kind::fluid), 20u * 10u);
+}
+
+TEST(CaseReader, UnknownKeyIsAnErrorWithItsLine) {
+  expect_error(replace(kValid, "dp = 0.05", "dp = 0.05\nsmoothing = 1.3"), {"unknown key 'particles.smoothing'", "11 |"});
+  expect_error(std::string(kValid) + "\n[solver]\nx = 1\n", {"unknown key 'solver'"});
+}
+
+TEST(CaseReader, WrongTypeNamesTheKey) {
+  expect_error(replace(kValid, "dp = 0.05", "dp = \"fine\""), {"particles.dp", "expected a number", "10 |"});
+  expect_error(replace(kValid, "dimension = 2", "dimension = 2.5"), {"case.dimension", "integer"});
+  expect_error(replace(kValid, "periodic = [\"x\"]", "periodic = \"x\""), {"domain.periodic"});
+}
+
+TEST(CaseReader, ImpossibleValuesAreRefused) {
+  expect_error(replace(kValid, "dp = 0.05", "dp = -0.05"), {"particles.dp", "must be > 0"});
+  expect_error(replace(kValid, "dp = 0.05", "dp = 0"), {"particles.dp", "must be > 0"});
+  expect_error(replace(kValid, "end = 0.1", "end = -1"), {"time.end", "must be >= 0"});
+  expect_error(replace(kValid, "rho0 = 1000", "rho0 = nan"), {"phases[0].rho0", "finite"});
+  expect_error(replace(kValid, "c0 = 10.0", "c0 = inf"), {"phases[0].c0", "finite"});
+  expect_error(replace(kValid, "nu = 1e-6", "nu = -1e-6"), {"phases[0].nu", ">= 0"});
+  expect_error(replace(kValid, "max = [1.0, 1.0]", "max = [1.0, -1.0]"), {"domain.max", "exceed min"});
+  expect_error(replace(kValid, "periodic = [\"x\"]", "periodic = [\"z\"]"), {"domain.periodic", "not an axis"});
+  // the periodic length must close the lattice
+  expect_error(replace(kValid, "max = [1.0, 1.0]", "max = [1.01, 1.0]"), {"whole number of dp"});
+}
+
+TEST(CaseReader, MissingPiecesAreNamed) {
+  expect_error(replace(kValid, "[time]\nend = 0.1\n", ""), {"missing required key 'time'"});
+  expect_error(replace(kValid, "[[phases]]\nname = \"water\"\nrho0 = 1000\nc0 = 10.0\nnu = 1e-6\n", ""),
+               {"phases"});
+  expect_error(replace(kValid, "box = {", "phase = \"oil\"\nbox = {"), {"no phase named 'oil'"});
+  expect_error(replace(kValid, "box = { min = [0.0, 0.0], max = [1.0, 0.5] }", "file = \"missing.vtu\""),
+               {"missing.vtu", "does not exist"});
+}
+
+TEST(CaseReader, SyntaxErrorNamesFileAndLine) {
+  expect_error(replace(kValid, "dp = 0.05", "dp = = 0.05"), {"not valid TOML", "10"});
+}
+
+TEST(CaseReader, MissingFileIsReported) {
+  TempDir dir("case");
+  try {
+    read_case(dir.path());
+    FAIL() << "no error for a directory without case.toml";
+  } catch (const CaseError& e) {
+    EXPECT_NE(std::string(e.what()).find("case.toml: case file not found"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CaseReader, OverridesReplaceValues) {
+  TempDir dir("case");
+  dir.write("case.toml", kValid);
+  const CaseConfig c = read_case(dir.path(), {"particles.dp=0.025", "time.end=2", "physics.gravity=[0.0, -9.81]"});
+  EXPECT_DOUBLE_EQ(c.physics.dp, 0.025);
+  EXPECT_DOUBLE_EQ(c.time.end, 2.0);
+  EXPECT_DOUBLE_EQ(c.physics.gravity[1], -9.81);
+  EXPECT_THROW(read_case(dir.path(), {"particles.dp"}), CaseError);
+  EXPECT_THROW(read_case(dir.path(), {"particles.dp=[[["}), CaseError);
+}
+
+TEST(CaseReader, FluidRegionsAndWallsFollowTheLatticeRules) {
+  const std::string text = replace(
+      replace(kValid, "box = { min = [0.0, 0.0], max = [1.0, 0.5] }",
+              "box = { min = [0.0, 0.0], max = [1.0, 1.0] }\n\n[[fluid]]\nsphere = { centre = [0.5, 0.5], radius = "
+              "0.2 }\nvelocity = [1.0, 0.0]\n\n[[wall]]\nplate = { axis = \"y\", at = 0.2, side = \"below\" }"),
+      "min = [0.0, 0.0]\nmax = [1.0, 1.0]", "min = [0.0, 0.0]\nmax = [1.0, 1.0]");
+  TempDir dir("case");
+  dir.write("case.toml", text);
+  const ParticleSet ps = build_particles(read_case(dir.path()));
+  size_t moving = 0, wall = 0;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    if (Tag::is_wall(ps.tag[i])) {
+      ++wall;
+      EXPECT_LT(ps.pos[1][i], 0.2);
+      EXPECT_GT(ps.pos[1][i], 0.2 - 4 * 0.05);  // ceil(2h/dp) = 4 layers
+    } else if (ps.vel[0][i] == 1.0) {
+      ++moving;
+      EXPECT_LE(std::hypot(ps.pos[0][i] - 0.5, ps.pos[1][i] - 0.5), 0.2 + 1e-12);
+    }
+  }
+  EXPECT_EQ(wall, 20u * 4u);
+  EXPECT_GT(moving, 40u);
+  EXPECT_EQ(ps.size(), 20u * 20u);  // walls replaced fluid; nothing doubled
+}

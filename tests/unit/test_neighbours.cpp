@@ -1,0 +1,134 @@
+// Cell-list neighbour search (cell keys, counting sort, 3^D cell sweep) against brute force on random
+// particles, with and without periodic directions.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "backends/cpu/omp_exec.hpp"
+#include "neighbours/neighbour_loop.hpp"
+#include "sph/cell_keys.hpp"
+#include "sph/make_params.hpp"
+
+using namespace porosph;
+
+namespace {
+
+template <int D>
+void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed) {
+  PhysicsSetup s;
+  s.dim = D;
+  s.dp = 0.01;
+  s.h = 0.013;
+  const double lo[3] = {-0.1, 0.2, 0.0}, hi[3] = {0.137, 0.31, 0.09};
+  for (int d = 0; d < D; ++d) {
+    s.domain_min[d] = lo[d];
+    s.domain_max[d] = hi[d];
+    s.periodic[d] = periodic[d];
+  }
+  const auto grid = make_grid<D, double>(s);
+  std::mt19937 rng(seed);
+  std::vector<double> pos[D], rel[D];
+  std::uniform_real_distribution<double> u01(0, 1);
+  for (int d = 0; d < D; ++d) {
+    rel[d].resize(n);
+    // a few particles sit outside the periodic box: the key pass must wrap them
+    for (uint32_t i = 0; i < n; ++i)
+      pos[d].push_back(lo[d] + (hi[d] - lo[d]) * (periodic[d] ? 1.2 * u01(rng) - 0.1 : u01(rng)));
+  }
+  std::vector<uint32_t> key(n), perm(n), start(grid.total_cells + 1), end(grid.total_cells + 1);
+  ParticleView<D, double> v{};
+  v.n = n;
+  for (int d = 0; d < D; ++d) {
+    v.pos[d] = pos[d].data();
+    v.rel[d] = rel[d].data();
+  }
+  v.key = key.data();
+  v.grid = grid;
+  OmpExec exec(2);
+  exec.for_each(n, CellKeyFunctor<D, double>{v});
+  for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.total_cells) << "particle " << i << " lost";
+  exec.sort_cells(n, grid.total_cells + 1, key.data(), perm.data(), start.data(), end.data());
+  ASSERT_TRUE(std::is_sorted(key.begin(), key.end()));
+  // reorder positions like the stepper does
+  for (int d = 0; d < D; ++d) {
+    std::vector<double> a(n), b(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      a[i] = pos[d][perm[i]];
+      b[i] = rel[d][perm[i]];
+    }
+    pos[d] = a;
+    rel[d] = b;
+    v.pos[d] = pos[d].data();
+    v.rel[d] = rel[d].data();
+  }
+
+  const double support2 = 4 * s.h * s.h;
+  size_t pairs = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    std::set<uint32_t> brute;
+    for (uint32_t j = 0; j < n; ++j) {
+      if (j == i) continue;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        double dx = pos[d][i] - pos[d][j];
+        if (periodic[d]) {
+          const double L = hi[d] - lo[d];
+          dx -= L * std::round(dx / L);
+        }
+        r2 += dx * dx;
+      }
+      if (r2 < support2) brute.insert(j);
+    }
+    std::set<uint32_t> found;
+    for_each_neighbour(grid, start.data(), end.data(), key[i], [&](uint32_t j, const Vec<double, D>& shift) {
+      if (j == i) return;
+      double r2 = 0;
+      for (int d = 0; d < D; ++d) {
+        const double dx = rel[d][i] - rel[d][j] + shift[d];
+        r2 += dx * dx;
+      }
+      if (r2 < support2) {
+        EXPECT_TRUE(found.insert(j).second) << "neighbour " << j << " of " << i << " visited twice";
+      }
+    });
+    EXPECT_EQ(found, brute) << "particle " << i;
+    pairs += brute.size();
+  }
+  EXPECT_GT(pairs, n) << "the test should exercise many pairs";
+}
+
+}  // namespace
+
+TEST(Neighbours, BruteForce2DWalls) {
+  const bool p[3] = {false, false, false};
+  check_against_brute_force<2>(p, 600, 1);
+}
+TEST(Neighbours, BruteForce2DPeriodicX) {
+  const bool p[3] = {true, false, false};
+  check_against_brute_force<2>(p, 600, 2);
+}
+TEST(Neighbours, BruteForce2DPeriodicXY) {
+  const bool p[3] = {true, true, false};
+  check_against_brute_force<2>(p, 600, 3);
+}
+TEST(Neighbours, BruteForce3DPeriodicXZ) {
+  const bool p[3] = {true, false, true};
+  check_against_brute_force<3>(p, 1500, 4);
+}
+TEST(Neighbours, BruteForce3DAllPeriodic) {
+  const bool p[3] = {true, true, true};
+  check_against_brute_force<3>(p, 1500, 5);
+}
+
+TEST(Neighbours, PeriodicLengthBelowThreeSupportsIsRefused) {
+  PhysicsSetup s;
+  s.dim = 2;
+  s.h = 1.0;
+  s.domain_max[0] = 5.9;  // < 3 x 2h
+  s.domain_max[1] = 10;
+  s.periodic[0] = true;
+  EXPECT_THROW((make_grid<2, double>(s)), std::invalid_argument);
+}
