@@ -20,6 +20,8 @@ class Backend {
   virtual StepStats stats() = 0;
   virtual Totals totals() = 0;
   virtual void download(ParticleSet& ps) = 0;
+  virtual void enable_timing(bool on) = 0;  // per-stage timing (synchronises; benchmarks only)
+  virtual StageTimes stage_times() const = 0;
 };
 
 // Raised when a requested backend cannot run here (no GPU, built without CUDA).

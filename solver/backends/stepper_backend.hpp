@@ -9,9 +9,11 @@ namespace porosph {
 template <int D, class Real, class Exec>
 class StepperBackend final : public Backend {
  public:
-  StepperBackend(std::unique_ptr<Exec> exec, const PhysicsSetup& setup, std::string description)
+  StepperBackend(std::unique_ptr<Exec> exec, const PhysicsSetup& setup, std::string description, int reach,
+                 bool cell_relative)
       : exec_(std::move(exec)),
-        stepper_(*exec_, make_grid<D, Real>(setup), make_sph_params<D, Real>(setup)),
+        stepper_(*exec_, make_grid<D, Real>(setup, reach, cell_relative), make_sph_params<D, Real>(setup),
+                 setup.integrator, setup.verlet_reset),
         description_(std::move(description)) {}
 
   std::string description() const override { return description_; }
@@ -20,6 +22,8 @@ class StepperBackend final : public Backend {
   StepStats stats() override { return stepper_.stats(); }
   Totals totals() override { return stepper_.totals(); }
   void download(ParticleSet& ps) override { stepper_.download(ps); }
+  void enable_timing(bool on) override { stepper_.enable_timing(on); }
+  StageTimes stage_times() const override { return stepper_.stage_times(); }
 
  private:
   std::unique_ptr<Exec> exec_;

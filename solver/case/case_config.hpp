@@ -15,7 +15,7 @@ struct Shape {
   enum class Type { box, sphere, file } type = Type::box;
   double min[3] = {0, 0, 0}, max[3] = {0, 0, 0};  // box
   double centre[3] = {0, 0, 0};
-  double radius = 0;          // sphere (disc in 2D)
+  double radius = 0;           // sphere (disc in 2D)
   std::filesystem::path file;  // particle file (.vtu or .csv)
 };
 
@@ -37,7 +37,7 @@ struct TimeControl {
   double end = 0;
   double dt_fixed = 0;  // 0: adaptive
   TimestepLimits limits;
-  double output_interval = 0;       // 0: only output_times (and the end)
+  double output_interval = 0;        // 0: only output_times (and the end)
   std::vector<double> output_times;  // extra output instants
   int history_every = 100;           // steps between history.csv lines
 };

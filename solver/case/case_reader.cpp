@@ -282,6 +282,11 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
       for (double x : c.time.output_times)
         if (x < 0 || x > c.time.end) tt.fail("output_times", "every output time must lie in [0, end]");
     }
+    const std::string integ = tt.string_or("integrator", "symplectic");
+    require(integ == "symplectic" || integ == "verlet", tt, "integrator", "must be \"symplectic\" or \"verlet\"");
+    ph.integrator = integ == "verlet" ? Integrator::verlet : Integrator::symplectic;
+    ph.verlet_reset = tt.integer_or("verlet_reset", 40);
+    require(ph.verlet_reset >= 1, tt, "verlet_reset", "must be >= 1");
     c.time.history_every = tt.integer_or("history_every", 100);
     require(c.time.history_every > 0, tt, "history_every", "must be > 0");
     tt.finish();

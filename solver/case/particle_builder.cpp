@@ -102,7 +102,7 @@ ParticleSet build_particles(const CaseConfig& c) {
   const PhysicsSetup& s = c.physics;
   const Lattice L(s);
   std::unordered_map<int64_t, Point> lattice;  // lattice key -> particle
-  std::vector<Point> loose;                     // file particles
+  std::vector<Point> loose;                    // file particles
 
   for (const auto& r : c.fluids) {
     const uint32_t tag = Tag::make(Kind::fluid, static_cast<uint32_t>(r.phase), 0);
@@ -144,8 +144,9 @@ ParticleSet build_particles(const CaseConfig& c) {
   for (const auto& p : loose) add(p);
 
   if (ps.count(Kind::fluid) == 0)
-    throw CaseError(c.file.string() + ": the [[fluid]] regions contain no particle (regions outside the domain, or "
-                                      "smaller than dp?)");
+    throw CaseError(c.file.string() +
+                    ": the [[fluid]] regions contain no particle (regions outside the domain, or "
+                    "smaller than dp?)");
   return ps;
 }
 

@@ -26,7 +26,8 @@ void TomlTable::fail(const std::string& key, const std::string& message) const {
 }
 
 void TomlTable::fail_table(const std::string& message) const {
-  const std::string head = file_ + ": " + (path_.empty() ? std::string("top level") : "[" + path_ + "]") + ": " + message;
+  const std::string head =
+      file_ + ": " + (path_.empty() ? std::string("top level") : "[" + path_ + "]") + ": " + message;
   throw CaseError(toml::format_error(head, *v_, "in this table"));
 }
 
@@ -83,7 +84,8 @@ std::vector<double> TomlTable::numbers(const std::string& key, size_t count) {
     if (!std::isfinite(x)) fail(key, "every entry must be a finite number");
     out.push_back(x);
   }
-  if (count && out.size() != count) fail(key, "expected " + std::to_string(count) + " numbers, got " + std::to_string(out.size()));
+  if (count && out.size() != count)
+    fail(key, "expected " + std::to_string(count) + " numbers, got " + std::to_string(out.size()));
   return out;
 }
 

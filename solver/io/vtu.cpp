@@ -15,23 +15,32 @@ namespace {
 size_t type_size(VtkType t) {
   switch (t) {
     case VtkType::Float64:
-    case VtkType::Int64: return 8;
+    case VtkType::Int64:
+      return 8;
     case VtkType::Float32:
     case VtkType::Int32:
-    case VtkType::UInt32: return 4;
-    case VtkType::UInt8: return 1;
+    case VtkType::UInt32:
+      return 4;
+    case VtkType::UInt8:
+      return 1;
   }
   return 1;
 }
 
 const char* type_name(VtkType t) {
   switch (t) {
-    case VtkType::Float64: return "Float64";
-    case VtkType::Float32: return "Float32";
-    case VtkType::Int64: return "Int64";
-    case VtkType::Int32: return "Int32";
-    case VtkType::UInt32: return "UInt32";
-    case VtkType::UInt8: return "UInt8";
+    case VtkType::Float64:
+      return "Float64";
+    case VtkType::Float32:
+      return "Float32";
+    case VtkType::Int64:
+      return "Int64";
+    case VtkType::Int32:
+      return "Int32";
+    case VtkType::UInt32:
+      return "UInt32";
+    case VtkType::UInt8:
+      return "UInt8";
   }
   return "";
 }
@@ -59,12 +68,24 @@ void put_value(std::vector<unsigned char>& b, T v) {
 
 void put_as(std::vector<unsigned char>& b, VtkType t, double v) {
   switch (t) {
-    case VtkType::Float64: put_value(b, v); break;
-    case VtkType::Float32: put_value(b, static_cast<float>(v)); break;
-    case VtkType::Int64: put_value(b, static_cast<int64_t>(v)); break;
-    case VtkType::Int32: put_value(b, static_cast<int32_t>(v)); break;
-    case VtkType::UInt32: put_value(b, static_cast<uint32_t>(v)); break;
-    case VtkType::UInt8: put_value(b, static_cast<uint8_t>(v)); break;
+    case VtkType::Float64:
+      put_value(b, v);
+      break;
+    case VtkType::Float32:
+      put_value(b, static_cast<float>(v));
+      break;
+    case VtkType::Int64:
+      put_value(b, static_cast<int64_t>(v));
+      break;
+    case VtkType::Int32:
+      put_value(b, static_cast<int32_t>(v));
+      break;
+    case VtkType::UInt32:
+      put_value(b, static_cast<uint32_t>(v));
+      break;
+    case VtkType::UInt8:
+      put_value(b, static_cast<uint8_t>(v));
+      break;
   }
 }
 
@@ -104,12 +125,39 @@ std::vector<double> VtuArray::as_double() const {
   const unsigned char* p = bytes.data();
   for (size_t k = 0; k < n; ++k, p += type_size(type)) {
     switch (type) {
-      case VtkType::Float64: { double v; std::memcpy(&v, p, 8); out[k] = v; break; }
-      case VtkType::Float32: { float v; std::memcpy(&v, p, 4); out[k] = v; break; }
-      case VtkType::Int64: { int64_t v; std::memcpy(&v, p, 8); out[k] = static_cast<double>(v); break; }
-      case VtkType::Int32: { int32_t v; std::memcpy(&v, p, 4); out[k] = v; break; }
-      case VtkType::UInt32: { uint32_t v; std::memcpy(&v, p, 4); out[k] = v; break; }
-      case VtkType::UInt8: out[k] = *p; break;
+      case VtkType::Float64: {
+        double v;
+        std::memcpy(&v, p, 8);
+        out[k] = v;
+        break;
+      }
+      case VtkType::Float32: {
+        float v;
+        std::memcpy(&v, p, 4);
+        out[k] = v;
+        break;
+      }
+      case VtkType::Int64: {
+        int64_t v;
+        std::memcpy(&v, p, 8);
+        out[k] = static_cast<double>(v);
+        break;
+      }
+      case VtkType::Int32: {
+        int32_t v;
+        std::memcpy(&v, p, 4);
+        out[k] = v;
+        break;
+      }
+      case VtkType::UInt32: {
+        uint32_t v;
+        std::memcpy(&v, p, 4);
+        out[k] = v;
+        break;
+      }
+      case VtkType::UInt8:
+        out[k] = *p;
+        break;
     }
   }
   return out;
@@ -126,13 +174,20 @@ VtuArray make_vtu_array(const std::string& name, int components, const std::vect
   VtuArray a;
   a.name = name;
   a.components = components;
-  if constexpr (std::is_same_v<T, double>) a.type = VtkType::Float64;
-  else if constexpr (std::is_same_v<T, float>) a.type = VtkType::Float32;
-  else if constexpr (std::is_same_v<T, int64_t>) a.type = VtkType::Int64;
-  else if constexpr (std::is_same_v<T, int32_t>) a.type = VtkType::Int32;
-  else if constexpr (std::is_same_v<T, uint32_t>) a.type = VtkType::UInt32;
-  else if constexpr (std::is_same_v<T, uint8_t>) a.type = VtkType::UInt8;
-  else static_assert(sizeof(T) == 0, "unsupported VTU array type");
+  if constexpr (std::is_same_v<T, double>)
+    a.type = VtkType::Float64;
+  else if constexpr (std::is_same_v<T, float>)
+    a.type = VtkType::Float32;
+  else if constexpr (std::is_same_v<T, int64_t>)
+    a.type = VtkType::Int64;
+  else if constexpr (std::is_same_v<T, int32_t>)
+    a.type = VtkType::Int32;
+  else if constexpr (std::is_same_v<T, uint32_t>)
+    a.type = VtkType::UInt32;
+  else if constexpr (std::is_same_v<T, uint8_t>)
+    a.type = VtkType::UInt8;
+  else
+    static_assert(sizeof(T) == 0, "unsupported VTU array type");
   a.bytes.resize(values.size() * sizeof(T));
   if (!values.empty()) std::memcpy(a.bytes.data(), values.data(), a.bytes.size());
   return a;
@@ -181,8 +236,8 @@ void write_vtu(const std::filesystem::path& path, const VtuData& data) {
       << "      <Cells>\n"
       << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"appended\" offset=\""
       << add_block(std::move(conn)) << "\"/>\n"
-      << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\"" << add_block(std::move(offs))
-      << "\"/>\n"
+      << "        <DataArray type=\"Int64\" Name=\"offsets\" format=\"appended\" offset=\""
+      << add_block(std::move(offs)) << "\"/>\n"
       << "        <DataArray type=\"UInt8\" Name=\"types\" format=\"appended\" offset=\"" << add_block(std::move(types))
       << "\"/>\n"
       << "      </Cells>\n"
@@ -260,7 +315,8 @@ VtuData read_vtu(const std::filesystem::path& path) {
     if (!in_points && !in_pd) continue;  // cells, cell data: not needed for particles
     VtuArray arr;
     arr.name = a.count("Name") ? a["Name"] : "";
-    if (!parse_type(a["type"], arr.type)) throw fail("array '" + arr.name + "' has unsupported type '" + a["type"] + "'");
+    if (!parse_type(a["type"], arr.type))
+      throw fail("array '" + arr.name + "' has unsupported type '" + a["type"] + "'");
     arr.components = a.count("NumberOfComponents") ? std::atoi(a["NumberOfComponents"].c_str()) : 1;
     if (arr.components < 1) throw fail("array '" + arr.name + "' has an invalid NumberOfComponents");
     const uint64_t want = npoints * static_cast<uint64_t>(arr.components) * type_size(arr.type);
@@ -274,7 +330,8 @@ VtuData read_vtu(const std::filesystem::path& path) {
       uint64_t nbytes = 0;
       std::memcpy(&nbytes, text.data() + at, hs);
       if (nbytes != want)
-        throw fail("array '" + arr.name + "' holds " + std::to_string(nbytes) + " bytes, expected " + std::to_string(want));
+        throw fail("array '" + arr.name + "' holds " + std::to_string(nbytes) + " bytes, expected " +
+                   std::to_string(want));
       if (at + hs + nbytes > text.size()) throw fail("array '" + arr.name + "' is cut short (truncated file)");
       arr.bytes.assign(text.begin() + static_cast<std::ptrdiff_t>(at + hs),
                        text.begin() + static_cast<std::ptrdiff_t>(at + hs + nbytes));

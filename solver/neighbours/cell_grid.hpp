@@ -1,21 +1,25 @@
 #pragma once
-// Uniform cell grid over the domain box. Cells are at least one kernel support wide, so a particle's
-// neighbours lie in its own and the 3^D - 1 adjacent cells. In a periodic direction the cell count
-// divides the period exactly, which makes the periodic image of a neighbour a whole-cell shift.
+// Uniform cell grid over the domain box. Cells are at least support / reach wide, so a particle's
+// neighbours lie within `reach` cells of its own: (2 reach + 1)^D cells. In a periodic direction the
+// cell count divides the period exactly, which makes the periodic image of a neighbour a whole-cell shift.
 #include "core/vec.hpp"
 
 namespace porosph {
 
 template <int D, class Real>
 struct CellGrid {
-  double origin[D];      // domain minimum corner
-  double length[D];      // domain extent
-  double cell_size[D];   // >= support radius
+  double origin[D];     // domain minimum corner
+  double length[D];     // domain extent
+  double cell_size[D];  // >= support radius
   double inv_cell_size[D];
-  Real cell_size_r[D];   // the same in working precision, for pair shifts
+  Real cell_size_r[D];  // the same in working precision, for pair shifts
   int ncell[D];
   uint32_t periodic_mask;  // bit d set: direction d is periodic
-  uint32_t total_cells;    // key value total_cells marks a particle outside the grid
+  int reach;               // cells to search on each side (1: cells of one support, 2: half a support)
+  // true: rel = position - corner of its cell (precise in float: the GPU); false: rel = position - domain
+  // origin (double on the CPU), which lets a row of adjacent cells be swept as one index range.
+  bool cell_relative;
+  uint32_t total_cells;  // key value total_cells marks a particle outside the grid
 
   PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
 
@@ -57,6 +61,7 @@ struct CellGrid {
   }
 
   PSPH_HD double cell_origin(int c, int d) const { return origin[d] + c * cell_size[d]; }
+  PSPH_HD double rel_origin(int c, int d) const { return cell_relative ? cell_origin(c, d) : origin[d]; }
 };
 
 }  // namespace porosph

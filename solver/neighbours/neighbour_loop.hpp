@@ -1,23 +1,24 @@
 #pragma once
-// Visits the candidate neighbours of a particle: every particle of the 3^D cells around its own.
-// Positions are kept relative to their cell's corner, so the pair vector is
+// Visits the neighbours of a particle: the particles of the cells around its own (cell_grid.hpp) that
+// lie within the kernel support. Positions are kept relative to their cell's corner, so the pair vector is
 //   r_ij = rel_i - rel_j + shift,  shift = -(cell offset) * cell size,
 // which also gives the nearest periodic image without any wrap logic in the physics.
 #include "neighbours/cell_grid.hpp"
 
 namespace porosph {
 
+// Calls visit(cell_key, shift) for the own cell and each existing adjacent cell (periodic wrap applied).
 template <int D, class Real, class Visit>
-PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_start,
-                                const uint32_t* cell_end, uint32_t own_key, Visit&& visit) {
+PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key, Visit&& visit) {
   int c[D];
   g.cell_of_key(own_key, c);
   int n[D];
   Vec<Real, D> shift;
-  const int zlo = D == 3 ? -1 : 0, zhi = D == 3 ? 1 : 0;
+  const int R = g.reach;
+  const int zlo = D == 3 ? -R : 0, zhi = D == 3 ? R : 0;
   for (int dz = zlo; dz <= zhi; ++dz) {
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -R; dy <= R; ++dy) {
+      for (int dx = -R; dx <= R; ++dx) {
         const int off[3] = {dx, dy, dz};
         bool valid = true;
         for (int d = 0; d < D; ++d) {
@@ -32,13 +33,95 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
           n[d] = v;
           shift[d] = -static_cast<Real>(off[d]) * g.cell_size_r[d];
         }
-        if (!valid) continue;
-        const uint32_t k = g.key_of(n);
-        const uint32_t end = cell_end[k];
-        for (uint32_t j = cell_start[k]; j < end; ++j) visit(j, shift);
+        if (valid) visit(g.key_of(n), shift);
       }
     }
   }
+}
+
+// Every candidate j (the particle itself included) with its shift.
+template <int D, class Real, class Visit>
+PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_start, const uint32_t* cell_end,
+                                uint32_t own_key, Visit&& visit) {
+  if (g.cell_relative) {
+    for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
+      const uint32_t end = cell_end[k];
+      for (uint32_t j = cell_start[k]; j < end; ++j) visit(j, shift);
+    });
+    return;
+  }
+  // Positions relative to the domain origin: a shift is only a periodic image, and the cells of one
+  // x-row are consecutive keys whose particles form one index range (cell_start/cell_end of a counting
+  // sort are prefix sums, so empty cells do not break the range).
+  int c[D];
+  g.cell_of_key(own_key, c);
+  const int R = g.reach;
+  Vec<Real, D> shift;
+  int n[D];
+  const int zlo = D == 3 ? -R : 0, zhi = D == 3 ? R : 0;
+  for (int dz = zlo; dz <= zhi; ++dz) {
+    for (int dy = -R; dy <= R; ++dy) {
+      const int off[3] = {0, dy, dz};
+      bool valid = true;
+      for (int d = 1; d < D; ++d) {
+        int v = c[d] + off[d];
+        shift[d] = Real(0);
+        if (v < 0 || v >= g.ncell[d]) {
+          if (!g.periodic(d)) {
+            valid = false;
+            break;
+          }
+          shift[d] = v < 0 ? static_cast<Real>(g.length[d]) : -static_cast<Real>(g.length[d]);
+          v = v < 0 ? v + g.ncell[d] : v - g.ncell[d];
+        }
+        n[d] = v;
+      }
+      if (!valid) continue;
+      // the x-range, split where it wraps
+      const int x0 = c[0] - R, x1 = c[0] + R, nx = g.ncell[0];
+      int seg_lo[3], seg_hi[3];
+      Real seg_shift[3];
+      int nseg = 0;
+      if (!g.periodic(0)) {
+        seg_lo[0] = x0 < 0 ? 0 : x0;
+        seg_hi[0] = x1 >= nx ? nx - 1 : x1;
+        seg_shift[0] = Real(0);
+        nseg = 1;
+      } else {
+        if (x0 < 0) {
+          seg_lo[nseg] = x0 + nx, seg_hi[nseg] = nx - 1, seg_shift[nseg++] = static_cast<Real>(g.length[0]);
+        }
+        seg_lo[nseg] = x0 < 0 ? 0 : x0, seg_hi[nseg] = x1 >= nx ? nx - 1 : x1, seg_shift[nseg++] = Real(0);
+        if (x1 >= nx) {
+          seg_lo[nseg] = 0, seg_hi[nseg] = x1 - nx, seg_shift[nseg++] = -static_cast<Real>(g.length[0]);
+        }
+      }
+      for (int sgm = 0; sgm < nseg; ++sgm) {
+        shift[0] = seg_shift[sgm];
+        n[0] = seg_lo[sgm];
+        const uint32_t j0 = cell_start[g.key_of(n)];
+        n[0] = seg_hi[sgm];
+        const uint32_t j1 = cell_end[g.key_of(n)];
+        for (uint32_t j = j0; j < j1; ++j) visit(j, shift);
+      }
+    }
+  }
+}
+
+// Every j != self with |r_ij|^2 < support2, as visit(j, r_ij, r2). (Compacting the candidates into a
+// branch-free batch first was tried on the CPU and was 10 % slower on the 2D dam break.)
+template <int D, class Real, class Visit>
+PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_t* cell_start, const uint32_t* cell_end,
+                                       uint32_t own_key, Real* const rel[D], const Vec<Real, D>& ri, Real support2,
+                                       uint32_t self, Visit&& visit) {
+  using V = Vec<Real, D>;
+  for_each_neighbour(g, cell_start, cell_end, own_key, [&](uint32_t j, const V& shift) {
+    if (j == self) return;
+    V rij;
+    for (int d = 0; d < D; ++d) rij[d] = ri[d] - rel[d][j] + shift[d];
+    const Real r2 = norm2(rij);
+    if (r2 < support2) visit(j, rij, r2);
+  });
 }
 
 }  // namespace porosph

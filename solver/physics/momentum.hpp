@@ -22,8 +22,8 @@ PSPH_HD Real pressure_pair(PressureForm form, Real m_j, Real p_i, Real p_j, Real
 // For one phase this is the seed's 4 nu / (rho_i + rho_j) form to first order in the density spread.
 // Coefficient of v_ij.
 template <class Real>
-PSPH_HD Real laminar_viscosity_pair(Real m_j, Real mu_i, Real mu_j, Real rho_i, Real rho_j, Real r_dot_gradw,
-                                    Real r2, Real eta2) {
+PSPH_HD Real laminar_viscosity_pair(Real m_j, Real mu_i, Real mu_j, Real rho_i, Real rho_j, Real r_dot_gradw, Real r2,
+                                    Real eta2) {
   return m_j * (mu_i + mu_j) / (rho_i * rho_j) * r_dot_gradw / regularised_r2(r2, eta2);
 }
 

@@ -37,10 +37,11 @@ std::vector<double> output_schedule(const TimeControl& tc) {
 std::string describe_bad_particle(const ParticleSet& ps, uint32_t id) {
   if (id >= ps.size()) return "";
   char buf[256];
-  std::snprintf(buf, sizeof buf, " (particle id %u at x = %.6g, y = %.6g, z = %.6g, |v| = %.4g, rho = %.6g)", id,
-                ps.pos[0][id], ps.pos[1][id], ps.pos[2][id],
-                std::sqrt(ps.vel[0][id] * ps.vel[0][id] + ps.vel[1][id] * ps.vel[1][id] + ps.vel[2][id] * ps.vel[2][id]),
-                ps.rho[id]);
+  std::snprintf(
+      buf, sizeof buf, " (particle id %u at x = %.6g, y = %.6g, z = %.6g, |v| = %.4g, rho = %.6g)", id, ps.pos[0][id],
+      ps.pos[1][id], ps.pos[2][id],
+      std::sqrt(ps.vel[0][id] * ps.vel[0][id] + ps.vel[1][id] * ps.vel[1][id] + ps.vel[2][id] * ps.vel[2][id]),
+      ps.rho[id]);
   return buf;
 }
 
@@ -65,8 +66,9 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   ensure_writable_directory(sum.output_dir);
 
   if (!opt.quiet)
-    std::fprintf(stderr, "porosph: case '%s' (%dD): %zu particles (%zu fluid, %zu wall), dp = %g, h = %g\n"
-                         "porosph: backend %s; output in %s\n",
+    std::fprintf(stderr,
+                 "porosph: case '%s' (%dD): %zu particles (%zu fluid, %zu wall), dp = %g, h = %g\n"
+                 "porosph: backend %s; output in %s\n",
                  cfg.name.c_str(), phys.dim, sum.particles, sum.fluid, sum.wall, phys.dp, phys.h,
                  backend->description().c_str(), sum.output_dir.string().c_str());
 
@@ -142,7 +144,8 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     st = backend->step(dt);
     t = hit ? target : t + dt;
     ++step;
-    if (st.non_finite) fail("the solution became NaN or Inf (blow-up; try a smaller dt or cfl)", t, step, st.first_bad_id);
+    if (st.non_finite)
+      fail("the solution became NaN or Inf (blow-up; try a smaller dt or cfl)", t, step, st.first_bad_id);
     if (st.lost) fail(std::to_string(st.lost) + " particles left the domain", t, step, st.first_bad_id);
     if (hit) {
       write_output(t);
@@ -158,8 +161,7 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   if (!opt.quiet)
     std::fprintf(stderr, "porosph: done: %llu steps to t = %g in %.1f s (%.3g particle-steps/s); %d outputs in %s\n",
                  static_cast<unsigned long long>(sum.steps), sum.time, sum.wall_seconds,
-                 sum.steps * static_cast<double>(sum.particles) / sum.wall_seconds, frame,
-                 pvd.path().string().c_str());
+                 sum.steps * static_cast<double>(sum.particles) / sum.wall_seconds, frame, pvd.path().string().c_str());
   return sum;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Per particle: wrap into the periodic box, find the cell, store the cell key and the position relative
-// to the cell corner (the precise local coordinate the pair loop works with).
+// to the cell corner or the domain origin (see CellGrid::cell_relative), which the pair loop works with.
 #include "sph/particle_view.hpp"
 
 namespace porosph {
@@ -22,7 +22,7 @@ struct CellKeyFunctor {
       return;
     }
     p.key[i] = p.grid.key_of(c);
-    for (int d = 0; d < D; ++d) p.rel[d][i] = static_cast<Real>(x[d] - p.grid.cell_origin(c[d], d));
+    for (int d = 0; d < D; ++d) p.rel[d][i] = static_cast<Real>(x[d] - p.grid.rel_origin(c[d], d));
   }
 };
 

@@ -1,5 +1,6 @@
 #pragma once
-// Time integration: a symplectic split step with two neighbour sweeps on the same neighbour lists.
+// Time integration. The default is a symplectic split step with two neighbour sweeps on the same
+// neighbour lists:
 //   rho^{n+1} = rho^n + dt drho/dt(r^n, v^n)            continuity pass, then DensityUpdate
 //   walls from (rho^{n+1}, v^n)                          wall pass (Adami)
 //   v^{n+1}   = v^n + dt dv/dt(r^n, v^n, rho^{n+1})     momentum pass, then Advance
@@ -7,6 +8,11 @@
 // Density and velocity, which carry the sound waves, are updated one after the other (a symplectic
 // Euler pairing, stable for c dt / h below ~1); evaluating both from one state, as a single-sweep
 // kick-drift-kick does, amplifies sound waves every step.
+//
+// The alternative (integrator = "verlet", as DualSPHysics' default) needs one fused sweep per step:
+//   v^{n+1} = v^{n-1} + 2 dt a^n,  rho^{n+1} = rho^{n-1} + 2 dt drho^n,  r^{n+1} = r^n + dt v^n + dt^2/2 a^n
+// with a plain Euler step every verlet_reset steps to tie the two leapfrog levels together
+// (Verlet 1967; Monaghan 1989). It is stable for c dt / h below about 0.5 and dissipates a little.
 #include "sph/particle_view.hpp"
 #include "sph/sph_params.hpp"
 
@@ -36,6 +42,36 @@ struct AdvanceFunctor {
         p.vel[d][i] = v;
         p.pos[d][i] += dt * static_cast<double>(s.xsph ? v + p.xsph[d][i] : v);
       }
+    } else {
+      const auto& g = s.group[Tag::group(t)];
+      for (int d = 0; d < D; ++d) p.pos[d][i] += dt * static_cast<double>(g.velocity[d]);
+    }
+  }
+};
+
+template <int D, class Real>
+struct VerletUpdateFunctor {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+  Real* vel_prev[D];
+  Real* rho_prev;
+  double dt;
+  bool euler;
+
+  PSPH_HD void operator()(uint32_t i) const {
+    const uint32_t t = p.tag[i];
+    if (Tag::is_fluid(t)) {
+      const Real dtr = static_cast<Real>(dt);
+      for (int d = 0; d < D; ++d) {
+        const Real v = p.vel[d][i], a = p.acc[d][i];
+        const Real dr = static_cast<Real>(dt) * (s.xsph ? v + p.xsph[d][i] : v) + Real(0.5) * dtr * dtr * a;
+        p.pos[d][i] += static_cast<double>(dr);
+        p.vel[d][i] = euler ? v + dtr * a : vel_prev[d][i] + Real(2) * dtr * a;
+        vel_prev[d][i] = v;
+      }
+      const Real r = p.rho[i];
+      p.rho[i] = euler ? r + dtr * p.drho[i] : rho_prev[i] + Real(2) * dtr * p.drho[i];
+      rho_prev[i] = r;
     } else {
       const auto& g = s.group[Tag::group(t)];
       for (int d = 0; d < D; ++d) p.pos[d][i] += dt * static_cast<double>(g.velocity[d]);

@@ -45,10 +45,13 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
   return p;
 }
 
+// reach 1: cells one support wide; reach 2: half a support (fewer candidates per particle, more cells).
 template <int D, class Real>
-CellGrid<D, Real> make_grid(const PhysicsSetup& s) {
+CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_relative = true) {
   CellGrid<D, Real> g{};
-  const double support = s.support();
+  g.reach = reach;
+  g.cell_relative = cell_relative;
+  const double support = s.support() / reach;
   double total = 1;
   g.periodic_mask = 0;
   for (int d = 0; d < D; ++d) {
@@ -57,10 +60,10 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s) {
     g.length[d] = L;
     if (s.periodic[d]) {
       const int n = static_cast<int>(std::floor(L / support * (1 + 1e-12)));
-      if (n < 3)
-        throw std::invalid_argument("periodic direction " + std::string(1, "xyz"[d]) + " is " + std::to_string(L) +
-                                    " long but must span at least 3 kernel supports (3 x 2h = " +
-                                    std::to_string(3 * support) + ")");
+      if (n < 2 * reach + 1)
+        throw std::invalid_argument(
+            "periodic direction " + std::string(1, "xyz"[d]) + " is " + std::to_string(L) +
+            " long but must span at least 3 kernel supports (3 x 2h = " + std::to_string(3 * s.support()) + ")");
       g.ncell[d] = n;
       g.cell_size[d] = L / n;
       g.periodic_mask |= 1u << d;

@@ -8,17 +8,18 @@ namespace porosph {
 template <int D, class Real>
 struct ParticleView {
   uint32_t n = 0;
-  double* pos[D];    // authoritative positions, double on every backend
-  Real* rel[D];      // position relative to the corner of its cell, in working precision
-  Real* vel[D];      // fluid: velocity; wall: ghost velocity after the wall pass
-  Real* acc[D];      // dv/dt from the last interaction pass
-  Real* xsph[D];     // XSPH velocity correction (null unless XSPH is on)
+  double* pos[D];  // authoritative positions, double on every backend
+  Real* rel[D];    // position relative to the corner of its cell, in working precision
+  Real* vel[D];    // fluid: velocity; wall: ghost velocity after the wall pass
+  Real* acc[D];    // dv/dt from the last interaction pass
+  Real* xsph[D];   // XSPH velocity correction (null unless XSPH is on)
   Real* rho;
-  Real* drho;        // drho/dt from the last interaction pass
+  Real* pressure;  // from the wall pass: EOS of the fluid, Adami pressure of walls
+  Real* drho;      // drho/dt from the last interaction pass
   Real* mass;
-  uint32_t* tag;     // Tag: kind, phase, group
-  uint32_t* key;     // cell key (sorted)
-  uint32_t* id;      // stable particle id
+  uint32_t* tag;  // Tag: kind, phase, group
+  uint32_t* key;  // cell key (sorted)
+  uint32_t* id;   // stable particle id
   const uint32_t* cell_start;
   const uint32_t* cell_end;
   CellGrid<D, Real> grid;

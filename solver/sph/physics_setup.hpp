@@ -23,6 +23,11 @@ struct WallGroupSetup {
   double velocity[3] = {0, 0, 0};
 };
 
+enum class Integrator {
+  symplectic,  // two sweeps per step, density then velocity (default)
+  verlet,      // one fused sweep per step, two-level leapfrog with an Euler step every verlet_reset steps
+};
+
 struct PhysicsSetup {
   int dim = 2;
   double dp = 0, h = 0;
@@ -42,6 +47,9 @@ struct PhysicsSetup {
   double xsph_eps = 0;          // 0: off
   DensityDiffusion density_diffusion = DensityDiffusion::none;
   double delta = 0.1;
+
+  Integrator integrator = Integrator::symplectic;
+  int verlet_reset = 40;
 
   double support() const { return 2.0 * h; }
   double eta2() const { return 0.01 * h * h; }

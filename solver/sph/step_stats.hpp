@@ -39,6 +39,17 @@ struct Totals {
   }
 };
 
+// Wall-clock seconds spent per stage of the step, accumulated when timing is on (benchmarks).
+struct StageTimes {
+  enum Stage { neighbours = 0, continuity, walls, momentum, integrate, reductions, count };
+  double seconds[count] = {};
+  uint64_t steps = 0;
+  static const char* name(int s) {
+    static const char* n[count] = {"neighbours", "continuity", "walls", "momentum", "integrate", "reductions"};
+    return n[s];
+  }
+};
+
 struct CombineStats {
   PSPH_HD StepStats operator()(const StepStats& a, const StepStats& b) const { return StepStats::combine(a, b); }
 };

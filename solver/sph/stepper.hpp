@@ -1,14 +1,14 @@
 #pragma once
 // The SPH time step, written once for every backend. An Exec (OmpExec, CudaExec) supplies memory,
 // parallel loops, reductions and the cell sort; the functors in this folder supply the physics.
+#include <chrono>
 #include <stdexcept>
 #include <utility>
 
 #include "sph/cell_keys.hpp"
 #include "sph/integrator.hpp"
-#include "sph/continuity_pass.hpp"
-#include "sph/momentum_pass.hpp"
 #include "sph/particle_set.hpp"
+#include "sph/passes.hpp"
 #include "sph/reductions.hpp"
 #include "sph/wall_pass.hpp"
 
@@ -20,8 +20,9 @@ class Stepper {
   template <class T>
   using Buf = typename Exec::template Buffer<T>;
 
-  Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params)
-      : exec_(exec), grid_(grid), params_(params) {}
+  Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params,
+          Integrator integrator = Integrator::symplectic, int verlet_reset = 40)
+      : exec_(exec), grid_(grid), params_(params), integrator_(integrator), verlet_reset_(verlet_reset) {}
 
   void set_params(const SphParams<D, Real>& params) { params_ = params; }
   const SphParams<D, Real>& params() const { return params_; }
@@ -46,6 +47,7 @@ class Stepper {
     }
     rho_ = exec_.template alloc<Real>(n_);
     up_real(rho_, ps.rho);
+    pressure_ = exec_.template alloc<Real>(n_);
     mass_ = exec_.template alloc<Real>(n_);
     up_real(mass_, ps.mass);
     drho_ = exec_.template alloc<Real>(n_);
@@ -64,20 +66,64 @@ class Stepper {
     exec_.fill(drho_, n_, Real(0));
     if (params_.xsph)
       for (int d = 0; d < D; ++d) exec_.fill(xsph_[d], n_, Real(0));
+    if (integrator_ == Integrator::verlet) {
+      for (int d = 0; d < D; ++d) {
+        vel_prev_[d] = exec_.template alloc<Real>(n_);
+        up_real(vel_prev_[d], ps.vel[d]);
+      }
+      rho_prev_ = exec_.template alloc<Real>(n_);
+      up_real(rho_prev_, ps.rho);
+    }
+    verlet_count_ = 0;
     rebuild();
   }
 
   // One step of size dt (see sph/integrator.hpp).
-  StepStats step(double dt) {
+  StepStats step(double dt) { return integrator_ == Integrator::verlet ? step_verlet(dt) : step_symplectic(dt); }
+
+  StepStats step_verlet(double dt) {
     const auto v = view();
-    exec_.for_each(n_, ContinuityFunctor<D, Real>{v, params_});
-    exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
+    lap();
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
-    exec_.for_each(n_, MomentumFunctor<D, Real>{v, params_});
-    exec_.for_each(n_, AdvanceFunctor<D, Real>{v, params_, dt});
-    rebuild();
-    return stats();
+    lap(StageTimes::walls);
+    exec_.for_each(n_, FusedPass<D, Real>{v, params_});
+    lap(StageTimes::momentum);
+    VerletUpdateFunctor<D, Real> up{v, params_, {}, rho_prev_.data(), dt, verlet_count_ % verlet_reset_ == 0};
+    for (int d = 0; d < D; ++d) up.vel_prev[d] = vel_prev_[d].data();
+    exec_.for_each(n_, up);
+    ++verlet_count_;
+    lap(StageTimes::integrate);
+    return finish_step();
   }
+
+  StepStats step_symplectic(double dt) {
+    const auto v = view();
+    lap();
+    exec_.for_each(n_, ContinuityPass<D, Real>{v, params_});
+    lap(StageTimes::continuity);
+    exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
+    lap(StageTimes::integrate);
+    exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
+    lap(StageTimes::walls);
+    exec_.for_each(n_, MomentumPass<D, Real>{v, params_});
+    lap(StageTimes::momentum);
+    exec_.for_each(n_, AdvanceFunctor<D, Real>{v, params_, dt});
+    lap(StageTimes::integrate);
+    return finish_step();
+  }
+
+  StepStats finish_step() {
+    rebuild();
+    lap(StageTimes::neighbours);
+    const StepStats st = stats();
+    lap(StageTimes::reductions);
+    if (timing_) ++times_.steps;
+    return st;
+  }
+
+  // Stage timing synchronises the device after every stage: for benchmarks, off by default.
+  void enable_timing(bool on) { timing_ = on; }
+  const StageTimes& stage_times() const { return times_; }
 
   StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view()}, CombineStats{}); }
   Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
@@ -128,6 +174,7 @@ class Stepper {
       v.xsph[d] = params_.xsph ? xsph_[d].data() : nullptr;
     }
     v.rho = rho_.data();
+    v.pressure = pressure_.data();
     v.drho = drho_.data();
     v.mass = mass_.data();
     v.tag = tag_.data();
@@ -151,8 +198,20 @@ class Stepper {
     }
     permute(rho_, tmp_r_);
     permute(mass_, tmp_r_);
+    if (integrator_ == Integrator::verlet) {
+      for (int d = 0; d < D; ++d) permute(vel_prev_[d], tmp_r_);
+      permute(rho_prev_, tmp_r_);
+    }
     permute(tag_, tmp_u_);
     permute(id_, tmp_u_);
+  }
+
+  void lap(int stage = -1) {
+    if (!timing_) return;
+    exec_.synchronize();
+    const auto now = std::chrono::steady_clock::now();
+    if (stage >= 0) times_.seconds[stage] += std::chrono::duration<double>(now - last_).count();
+    last_ = now;
   }
 
   template <class T>
@@ -164,14 +223,21 @@ class Stepper {
   Exec& exec_;
   CellGrid<D, Real> grid_;
   SphParams<D, Real> params_;
+  Integrator integrator_;
+  int verlet_reset_;
+  uint64_t verlet_count_ = 0;
   uint32_t n_ = 0;
+  Buf<Real> vel_prev_[D], rho_prev_;  // Verlet only
   Buf<double> pos_[D];
   Buf<Real> rel_[D], vel_[D], acc_[D], xsph_[D];
-  Buf<Real> rho_, drho_, mass_;
+  Buf<Real> rho_, pressure_, drho_, mass_;
   Buf<uint32_t> tag_, id_, key_, perm_, cell_start_, cell_end_;
   Buf<double> tmp_d_;
   Buf<Real> tmp_r_;
   Buf<uint32_t> tmp_u_;
+  bool timing_ = false;
+  StageTimes times_;
+  std::chrono::steady_clock::time_point last_;
 };
 
 }  // namespace porosph

@@ -1,6 +1,7 @@
 #pragma once
-// Wall pass: every wall particle gathers its fluid neighbours and gets the Adami pressure (stored as a
-// density through its EOS) and the no-slip ghost velocity. Runs before the interaction pass.
+// Wall pass: every wall particle gathers its fluid neighbours and gets the Adami pressure (and, through
+// its EOS, a density) and the no-slip ghost velocity; every fluid particle gets its EOS pressure, which
+// the momentum sweep then reads instead of evaluating the EOS once per pair. Runs before that sweep.
 #include "neighbours/neighbour_loop.hpp"
 #include "physics/wall_adami.hpp"
 #include "sph/particle_view.hpp"
@@ -15,26 +16,29 @@ struct WallPassFunctor {
 
   PSPH_HD void operator()(uint32_t i) const {
     const uint32_t ti = p.tag[i];
-    if (!Tag::is_wall(ti) || p.key[i] == p.grid.total_cells) return;
+    if (Tag::is_fluid(ti)) {
+      p.pressure[i] = s.phase[Tag::phase(ti)].eos.pressure(p.rho[i]);
+      return;
+    }
+    if (p.key[i] == p.grid.total_cells) return;
     using V = Vec<Real, D>;
     const V ri = ParticleView<D, Real>::load(p.rel, i);
     AdamiWallSums<Real, D> sums;
-    for_each_neighbour(p.grid, p.cell_start, p.cell_end, p.key[i], [&](uint32_t j, const V& shift) {
-      const uint32_t tj = p.tag[j];
-      if (!Tag::is_fluid(tj)) return;
-      const V rij = ri - ParticleView<D, Real>::load(p.rel, j) + shift;
-      const Real r2 = norm2(rij);
-      if (r2 >= s.kernel.support2) return;
-      const Real w = s.kernel.w(r2);
-      const Real rho_j = p.rho[j];
-      const Real p_j = s.phase[Tag::phase(tj)].eos.pressure(rho_j);
-      sums.add(w, p_j, ParticleView<D, Real>::load(p.vel, j), rho_j, rij);
-    });
+    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
+                              [&](uint32_t j, const V& rij, Real r2) {
+                                const uint32_t tj = p.tag[j];
+                                if (!Tag::is_fluid(tj)) return;
+                                const Real w = s.kernel.w(r2);
+                                const Real rho_j = p.rho[j];
+                                const Real p_j = s.phase[Tag::phase(tj)].eos.pressure(rho_j);
+                                sums.add(w, p_j, ParticleView<D, Real>::load(p.vel, j), rho_j, rij);
+                              });
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;
     V v_ghost;
     sums.finish(s.gravity - g.acceleration, g.velocity, p_w, v_ghost);
     p.rho[i] = s.phase[Tag::phase(ti)].eos.density(p_w);
+    p.pressure[i] = p_w;
     ParticleView<D, Real>::store(p.vel, i, v_ghost);
   }
 };

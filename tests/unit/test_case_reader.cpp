@@ -78,7 +78,8 @@ TEST(CaseReader, ValidCaseReads) {
 }
 
 TEST(CaseReader, UnknownKeyIsAnErrorWithItsLine) {
-  expect_error(replace(kValid, "dp = 0.05", "dp = 0.05\nsmoothing = 1.3"), {"unknown key 'particles.smoothing'", "11 |"});
+  expect_error(replace(kValid, "dp = 0.05", "dp = 0.05\nsmoothing = 1.3"),
+               {"unknown key 'particles.smoothing'", "11 |"});
   expect_error(std::string(kValid) + "\n[solver]\nx = 1\n", {"unknown key 'solver'"});
 }
 
@@ -103,8 +104,7 @@ TEST(CaseReader, ImpossibleValuesAreRefused) {
 
 TEST(CaseReader, MissingPiecesAreNamed) {
   expect_error(replace(kValid, "[time]\nend = 0.1\n", ""), {"missing required key 'time'"});
-  expect_error(replace(kValid, "[[phases]]\nname = \"water\"\nrho0 = 1000\nc0 = 10.0\nnu = 1e-6\n", ""),
-               {"phases"});
+  expect_error(replace(kValid, "[[phases]]\nname = \"water\"\nrho0 = 1000\nc0 = 10.0\nnu = 1e-6\n", ""), {"phases"});
   expect_error(replace(kValid, "box = {", "phase = \"oil\"\nbox = {"), {"no phase named 'oil'"});
   expect_error(replace(kValid, "box = { min = [0.0, 0.0], max = [1.0, 0.5] }", "file = \"missing.vtu\""),
                {"missing.vtu", "does not exist"});

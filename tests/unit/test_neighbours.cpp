@@ -17,7 +17,8 @@ using namespace porosph;
 namespace {
 
 template <int D>
-void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed) {
+void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative) {
+  SCOPED_TRACE("reach " + std::to_string(reach) + (cell_relative ? ", cell-relative" : ", origin-relative"));
   PhysicsSetup s;
   s.dim = D;
   s.dp = 0.01;
@@ -28,7 +29,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     s.domain_max[d] = hi[d];
     s.periodic[d] = periodic[d];
   }
-  const auto grid = make_grid<D, double>(s);
+  const auto grid = make_grid<D, double>(s, reach, cell_relative);
   std::mt19937 rng(seed);
   std::vector<double> pos[D], rel[D];
   std::uniform_real_distribution<double> u01(0, 1);
@@ -100,27 +101,35 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   EXPECT_GT(pairs, n) << "the test should exercise many pairs";
 }
 
+// Both sweeps (cells of one support with cell-relative positions, as on the GPU; cells of half a support
+// swept by rows with origin-relative positions, as on the CPU) and the two mixed ones.
+template <int D>
+void check_all_sweeps(const bool periodic[3], uint32_t n, unsigned seed) {
+  for (int reach : {1, 2})
+    for (bool rel : {true, false}) check_against_brute_force<D>(periodic, n, seed, reach, rel);
+}
+
 }  // namespace
 
 TEST(Neighbours, BruteForce2DWalls) {
   const bool p[3] = {false, false, false};
-  check_against_brute_force<2>(p, 600, 1);
+  check_all_sweeps<2>(p, 600, 1);
 }
 TEST(Neighbours, BruteForce2DPeriodicX) {
   const bool p[3] = {true, false, false};
-  check_against_brute_force<2>(p, 600, 2);
+  check_all_sweeps<2>(p, 600, 2);
 }
 TEST(Neighbours, BruteForce2DPeriodicXY) {
   const bool p[3] = {true, true, false};
-  check_against_brute_force<2>(p, 600, 3);
+  check_all_sweeps<2>(p, 600, 3);
 }
 TEST(Neighbours, BruteForce3DPeriodicXZ) {
   const bool p[3] = {true, false, true};
-  check_against_brute_force<3>(p, 1500, 4);
+  check_all_sweeps<3>(p, 1500, 4);
 }
 TEST(Neighbours, BruteForce3DAllPeriodic) {
   const bool p[3] = {true, true, true};
-  check_against_brute_force<3>(p, 1500, 5);
+  check_all_sweeps<3>(p, 1500, 5);
 }
 
 TEST(Neighbours, PeriodicLengthBelowThreeSupportsIsRefused) {

@@ -94,5 +94,5 @@ TEST(Operators, AdamiWallPressureIsHydrostatic) {
   Vec<double, 2> ghost;
   ASSERT_TRUE(sums.finish(Vec<double, 2>{{0, -g}}, Vec<double, 2>{{0, 0}}, p_w, ghost));
   EXPECT_NEAR(p_w, rho * g * H, 1e-9 * rho * g * H);  // the field extended to the wall particle
-  EXPECT_NEAR(ghost[0], -0.1, 1e-12);                  // no-slip mirror of the fluid velocity
+  EXPECT_NEAR(ghost[0], -0.1, 1e-12);                 // no-slip mirror of the fluid velocity
 }

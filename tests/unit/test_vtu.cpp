@@ -32,7 +32,7 @@ TEST(Vtu, RoundTrip) {
     big[i] = static_cast<int64_t>(i) << 40;
   }
   d.arrays = {make_vtu_array("velocity", 3, vel), make_vtu_array("density", 1, rho), make_vtu_array("kind", 1, kind),
-              make_vtu_array("id", 1, id),          make_vtu_array("flag", 1, flag),   make_vtu_array("big", 1, big)};
+              make_vtu_array("id", 1, id),        make_vtu_array("flag", 1, flag),   make_vtu_array("big", 1, big)};
   write_vtu(dir.path() / "a.vtu", d);
   const VtuData r = read_vtu(dir.path() / "a.vtu");
   ASSERT_EQ(r.size(), n);

@@ -17,6 +17,6 @@ class OnBackend : public ::testing::TestWithParam<std::string> {
 
 }  // namespace porosph::test
 
-#define POROSPH_ALL_BACKENDS(Suite)                                                               \
+#define POROSPH_ALL_BACKENDS(Suite)                                                                     \
   INSTANTIATE_TEST_SUITE_P(Backends, Suite, ::testing::Values(std::string("cpu"), std::string("cuda")), \
                            [](const ::testing::TestParamInfo<std::string>& i) { return i.param; })

@@ -63,14 +63,26 @@ class ChannelFlow : public OnBackend {};
 TEST_P(ChannelFlow, Poiseuille) {
   TempDir dir("poiseuille");
   run_quietly(source_root() / "tutorials/poiseuille", kTestResolution, dir.path(), device());
-  check_profiles(dir.path(), [](double y, double t) { return poiseuille_u(y, t, 1e-4, kNu, kL); }, 0.03);
+  check_profiles(
+      dir.path(), [](double y, double t) { return poiseuille_u(y, t, 1e-4, kNu, kL); }, 0.03);
   check_mass(dir.path());
 }
 
 TEST_P(ChannelFlow, Couette) {
   TempDir dir("couette");
   run_quietly(source_root() / "tutorials/couette", kTestResolution, dir.path(), device());
-  check_profiles(dir.path(), [](double y, double t) { return couette_u(y, t, 1e-4, kNu, kL); }, 0.03);
+  check_profiles(
+      dir.path(), [](double y, double t) { return couette_u(y, t, 1e-4, kNu, kL); }, 0.03);
+  check_mass(dir.path());
+}
+// The one-sweep Verlet integrator on the same case.
+TEST_P(ChannelFlow, PoiseuilleVerlet) {
+  TempDir dir("poiseuille-verlet");
+  auto overrides = kTestResolution;
+  overrides.push_back("time.integrator=\"verlet\"");
+  run_quietly(source_root() / "tutorials/poiseuille", overrides, dir.path(), device());
+  check_profiles(
+      dir.path(), [](double y, double t) { return poiseuille_u(y, t, 1e-4, kNu, kL); }, 0.03);
   check_mass(dir.path());
 }
 POROSPH_ALL_BACKENDS(ChannelFlow);

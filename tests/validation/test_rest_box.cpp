@@ -11,11 +11,12 @@ namespace {
 std::string box_case(int dim) {
   const std::string v = dim == 2 ? "[0.0, 0.0]" : "[0.0, 0.0, 0.0]";
   const std::string V = dim == 2 ? "[0.02, 0.02]" : "[0.02, 0.02, 0.02]";
-  return "[case]\ndimension = " + std::to_string(dim) +
-         "\n[domain]\nmin = " + v + "\nmax = " + V + "\nperiodic = " + (dim == 2 ? "[\"x\", \"y\"]" : "[\"x\", \"y\", \"z\"]") +
+  return "[case]\ndimension = " + std::to_string(dim) + "\n[domain]\nmin = " + v + "\nmax = " + V +
+         "\nperiodic = " + (dim == 2 ? "[\"x\", \"y\"]" : "[\"x\", \"y\", \"z\"]") +
          "\n[particles]\ndp = 0.001\n[[phases]]\nname = \"water\"\nrho0 = 1000.0\nc0 = 10.0\nnu = 1e-6\n"
          "[physics]\nartificial_viscosity = 0.02\ndensity_diffusion = \"molteni\"\n"
-         "[[fluid]]\nbox = { min = " + v + ", max = " + V + " }\n[time]\nend = 0.01\noutput_times = [0.01]\n";
+         "[[fluid]]\nbox = { min = " +
+         v + ", max = " + V + " }\n[time]\nend = 0.01\noutput_times = [0.01]\n";
 }
 
 }  // namespace

@@ -4,11 +4,17 @@
 
 namespace porosph {
 
+// Cells of half a support: a third fewer candidate pairs than cells of one support. Positions relative
+// to the domain origin (double): rows of cells are swept as one index range.
+constexpr int kReach = 2;
+
 std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads) {
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu (OpenMP, " + std::to_string(exec->threads()) + " threads, double)";
-  if (setup.dim == 2) return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc);
-  if (setup.dim == 3) return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc);
+  if (setup.dim == 2)
+    return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc, kReach, false);
+  if (setup.dim == 3)
+    return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc, kReach, false);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 

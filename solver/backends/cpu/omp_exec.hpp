@@ -16,6 +16,7 @@ class OmpExec {
 
   explicit OmpExec(int threads) : threads_(threads > 0 ? threads : omp_get_max_threads()) {}
   int threads() const { return threads_; }
+  void synchronize() {}
 
   template <class T>
   Buffer<T> alloc(size_t n) {
@@ -34,9 +35,10 @@ class OmpExec {
     std::fill(b.begin(), b.begin() + static_cast<std::ptrdiff_t>(n), value);
   }
 
+  // Dynamic chunks: fluid and wall particles, which cost very different amounts, are interleaved by cell.
   template <class F>
   void for_each(uint32_t n, const F& f) {
-#pragma omp parallel for num_threads(threads_) schedule(static)
+#pragma omp parallel for num_threads(threads_) schedule(dynamic, 2048)
     for (int64_t i = 0; i < static_cast<int64_t>(n); ++i) f(static_cast<uint32_t>(i));
   }
 

@@ -168,15 +168,15 @@ class CudaExec {
     int end_bit = 1;
     while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
     size_t temp = 0;
-    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, keys, keys_alt_.data(), iota_.data(), perm, n, 0,
-                                               end_bit, stream_),
+    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, keys, keys_alt_.data(), iota_.data(), perm, n, 0, end_bit,
+                                               stream_),
                "SortPairs size");
     if (temp > sort_temp_bytes_) {
       sort_temp_ = Buffer<unsigned char>(temp);
       sort_temp_bytes_ = temp;
     }
-    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, keys, keys_alt_.data(), iota_.data(), perm,
-                                               n, 0, end_bit, stream_),
+    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, keys, keys_alt_.data(), iota_.data(), perm, n,
+                                               0, end_bit, stream_),
                "SortPairs");
     cuda_check(cudaMemcpyAsync(keys, keys_alt_.data(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_),
                "keys copy");

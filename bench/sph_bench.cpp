@@ -1,0 +1,72 @@
+// Times the steps of a case on one backend: particle-steps per second and milliseconds per step for each
+// stage. Outputs are not written; the case is only read for its particles and physics.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "backends/backend.hpp"
+#include "case/case_config.hpp"
+#include "case/particle_builder.hpp"
+
+int main(int argc, char** argv) {
+  using namespace porosph;
+  CLI::App app{"porosph-bench: particle-steps per second of a case"};
+  std::string case_dir, device = "cpu";
+  int threads = 0, steps = 200, warmup = 20;
+  std::vector<std::string> overrides;
+  app.add_option("CASE", case_dir, "case directory or case.toml")->required();
+  app.add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
+  app.add_option("--threads", threads, "CPU threads (0: all)");
+  app.add_option("--steps", steps, "timed steps");
+  app.add_option("--warmup", warmup, "untimed steps first");
+  app.add_option("--set", overrides, "override a case value (section.key=value)")
+      ->type_size(1)
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    const CaseConfig cfg = read_case(case_dir, overrides);
+    const ParticleSet ps = build_particles(cfg);
+    auto backend = make_backend(cfg.physics, BackendOptions{device, threads, 0});
+    backend->upload(ps);
+    const PhysicsSetup& ph = cfg.physics;
+    // a fixed step from the initial state keeps runs comparable
+    const StepStats st0 = backend->stats();
+    const double dt = cfg.time.dt_fixed > 0 ? cfg.time.dt_fixed
+                                            : stable_timestep(cfg.time.limits, ph.h, ph.max_c0(), std::sqrt(st0.v_max2),
+                                                              std::max(std::sqrt(st0.a_max2), 9.81), ph.max_nu());
+    for (int i = 0; i < warmup; ++i) backend->step(dt);
+    const auto t0 = std::chrono::steady_clock::now();
+    StepStats st;
+    for (int i = 0; i < steps; ++i) st = backend->step(dt);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (st.non_finite || st.lost) {
+      std::fprintf(stderr, "porosph-bench: the case went wrong during the benchmark (NaN or lost particles)\n");
+      return 4;
+    }
+    // second pass with stage timing (synchronising after each stage)
+    backend->enable_timing(true);
+    for (int i = 0; i < std::max(steps / 4, 10); ++i) backend->step(dt);
+    const StageTimes times = backend->stage_times();
+
+    const double n = static_cast<double>(ps.size());
+    std::printf("case        %s (%dD)\nbackend     %s\n", cfg.name.c_str(), ph.dim, backend->description().c_str());
+    std::printf("particles   %zu (%zu fluid, %zu wall)\n", ps.size(), ps.count(Kind::fluid), ps.count(Kind::wall));
+    std::printf("steps       %d timed after %d warm-up, dt = %.4g s\n", steps, warmup, dt);
+    std::printf("wall time   %.3f s, %.3f ms/step\n", wall, 1e3 * wall / steps);
+    std::printf("throughput  %.4g particle-steps/s\n", n * steps / wall);
+    std::printf("stages (ms/step, synchronised):");
+    double total = 0;
+    for (int s = 0; s < StageTimes::count; ++s) total += times.seconds[s];
+    for (int s = 0; s < StageTimes::count; ++s)
+      std::printf(" %s %.3f (%.0f%%)", StageTimes::name(s), 1e3 * times.seconds[s] / times.steps,
+                  100 * times.seconds[s] / total);
+    std::printf("\n");
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "porosph-bench: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,51 @@
+#pragma once
+// Neighbour sweeps over fluid particles. Each accumulates some of the sums of PairTerms:
+//   ContinuityPass  drho/dt                        (symplectic integrator, first sweep)
+//   MomentumPass    dv/dt and XSPH                 (symplectic integrator, second sweep)
+//   FusedPass       both in one sweep              (Verlet integrator)
+#include "neighbours/neighbour_loop.hpp"
+#include "sph/pair_terms.hpp"
+
+namespace porosph {
+
+enum class Sums { continuity = 1, momentum = 2, both = 3 };
+
+template <int D, class Real, Sums What>
+struct FluidPass {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+
+  PSPH_HD void operator()(uint32_t i) const {
+    using V = Vec<Real, D>;
+    using PV = ParticleView<D, Real>;
+    if (!Tag::is_fluid(p.tag[i]) || p.key[i] == p.grid.total_cells) return;
+    constexpr bool do_cont = (static_cast<int>(What) & 1) != 0;
+    constexpr bool do_mom = (static_cast<int>(What) & 2) != 0;
+    const PairTerms<D, Real> t(p, s, i);
+    const V ri = PV::load(p.rel, i);
+    Real drho = Real(0);
+    V acc = V::zero(), xs = V::zero();
+    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
+                              [&](uint32_t j, const V& rij, Real r2) {
+                                const uint32_t tj = p.tag[j];
+                                const Real f = s.kernel.f(r2);
+                                if constexpr (do_cont) t.continuity(j, tj, rij, r2, f, drho);
+                                if constexpr (do_mom) t.momentum(j, tj, rij, r2, f, acc, xs);
+                              });
+    if constexpr (do_cont) p.drho[i] = drho;
+    if constexpr (do_mom) {
+      acc += s.gravity;
+      PV::store(p.acc, i, acc);
+      if (s.xsph) PV::store(p.xsph, i, xs);
+    }
+  }
+};
+
+template <int D, class Real>
+using ContinuityPass = FluidPass<D, Real, Sums::continuity>;
+template <int D, class Real>
+using MomentumPass = FluidPass<D, Real, Sums::momentum>;
+template <int D, class Real>
+using FusedPass = FluidPass<D, Real, Sums::both>;
+
+}  // namespace porosph
