@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   int threads = 0, steps = 200, warmup = 20;
   std::vector<std::string> overrides;
   app.add_option("CASE", case_dir, "case directory or case.toml")->required();
-  app.add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda"}));
+  app.add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda", "cpu-float"}));
   app.add_option("--threads", threads, "CPU threads (0: all)");
   app.add_option("--steps", steps, "timed steps");
   app.add_option("--warmup", warmup, "untimed steps first");
@@ -57,6 +57,8 @@ int main(int argc, char** argv) {
     std::printf("steps       %d timed after %d warm-up, dt = %.4g s\n", steps, warmup, dt);
     std::printf("wall time   %.3f s, %.3f ms/step\n", wall, 1e3 * wall / steps);
     std::printf("throughput  %.4g particle-steps/s\n", n * steps / wall);
+    std::printf("memory      %.1f bytes/particle (%.3g GB held by the backend)\n", backend->memory_bytes() / n,
+                backend->memory_bytes() / 1e9);
     std::printf("stages (ms/step, synchronised):");
     double total = 0;
     for (int s = 0; s < StageTimes::count; ++s) total += times.seconds[s];

@@ -13,7 +13,8 @@ add_library(porosph_core STATIC
   backends/backend_factory.cpp
   backends/cpu/cpu_backend.cpp)
 target_include_directories(porosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(porosph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 PRIVATE porosph_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(porosph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 Threads::Threads PRIVATE porosph_warnings)
 target_compile_definitions(porosph_core PUBLIC TOML11_ERROR_MESSAGE_COLORIZED=false)
 
 if(POROSPH_HAVE_CUDA)

@@ -33,11 +33,13 @@ set_tests_properties(unit PROPERTIES LABELS unit)
 
 add_executable(validation_tests
   validation/test_rest_box.cpp
-  validation/test_channel_flows.cpp)
+  validation/test_channel_flows.cpp
+  validation/test_backend_agreement.cpp
+  validation/test_seed_resolution_gpu.cpp)
 target_link_libraries(validation_tests PRIVATE porosph_test_support porosph_warnings)
-add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*)
+add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendAgreement.CpuFloat*)  # cpu, cpufloat
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 900)
-add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*)
+add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*)
 set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
 
 # End to end: the executable, exit codes, and outputs opened by meshio and VTK (Debian's python3).

@@ -56,8 +56,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   auto* run = app.add_subcommand("run", "run a case directory (or a case.toml file)");
   run->add_option("CASE", case_dir, "case directory holding case.toml, or the file itself")->required();
-  run->add_option("--device", opt.device, "backend: cpu or cuda (default: the case's [case].device, else cpu)")
-      ->check(CLI::IsMember({"cpu", "cuda"}));
+  run->add_option("--device", opt.device, "backend: cpu or cuda (default: the case's [case].device, else cpu); cpu-float runs the GPU's float storage on the CPU, for testing")
+      ->check(CLI::IsMember({"cpu", "cuda", "cpu-float"}));
   run->add_option("--threads", opt.threads, "CPU threads (default: the case's, else all cores)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--output", opt.output_dir, "output directory (default: the case's [output].directory)");

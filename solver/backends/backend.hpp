@@ -22,6 +22,7 @@ class Backend {
   virtual void download(ParticleSet& ps) = 0;
   virtual void enable_timing(bool on) = 0;  // per-stage timing (synchronises; benchmarks only)
   virtual StageTimes stage_times() const = 0;
+  virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
 };
 
 // Raised when a requested backend cannot run here (no GPU, built without CUDA).
@@ -31,13 +32,14 @@ class BackendUnavailable : public std::runtime_error {
 };
 
 struct BackendOptions {
-  std::string device = "cpu";  // cpu | cuda
+  std::string device = "cpu";  // cpu | cuda | cpu-float (the GPU's storage and precision on the CPU, for tests)
   int threads = 0;             // CPU threads, 0: OpenMP default
   int gpu = 0;                 // CUDA device index
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);
 std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads);
+std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads);
 std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu);
 bool cuda_backend_compiled();
 bool cuda_device_available(std::string* why = nullptr);

@@ -4,6 +4,7 @@ namespace porosph {
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt) {
   if (opt.device == "cpu") return make_cpu_backend(setup, opt.threads);
+  if (opt.device == "cpu-float") return make_cpu_float_backend(setup, opt.threads);
   if (opt.device == "cuda") {
     std::string why;
     if (!cuda_device_available(&why)) throw BackendUnavailable("--device cuda: " + why);

@@ -24,6 +24,7 @@ class StepperBackend final : public Backend {
   void download(ParticleSet& ps) override { stepper_.download(ps); }
   void enable_timing(bool on) override { stepper_.enable_timing(on); }
   StageTimes stage_times() const override { return stepper_.stage_times(); }
+  size_t memory_bytes() const override { return exec_->allocated_bytes(); }
 
  private:
   std::unique_ptr<Exec> exec_;

@@ -28,6 +28,7 @@ struct FluidRegion {
 
 struct WallRegion {
   Shape shape;
+  bool hollow = false;  // keep only the wall_layers next to the surface of a box or sphere
   int group = 0;  // index into PhysicsSetup::groups
   int phase = 0;  // the phase whose EOS turns the wall pressure into a density
   std::string where;

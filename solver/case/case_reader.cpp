@@ -250,16 +250,36 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
       for (auto& wt : top.tables("wall")) {
         WallRegion r;
         r.where = wt.where();
-        WallGroupSetup g;
-        g.name = wt.string_or("name", "wall" + std::to_string(ph.groups.size()));
-        if (wt.has("velocity")) read_vector(wt, "velocity", ph.dim, g.velocity);
+        const std::string name = wt.string_or("name", "wall" + std::to_string(c.walls.size()));
+        // Entries naming the same group move together (one prescribed velocity).
+        const std::string group = wt.string_or("group", name);
+        double velocity[3] = {0, 0, 0};
+        const bool has_velocity = wt.has("velocity");
+        if (has_velocity) read_vector(wt, "velocity", ph.dim, velocity);
         r.phase = phase_index(wt, c, "phase");
         r.shape = read_shape(wt, c, true, c.wall_layers);
+        r.hollow = wt.boolean_or("hollow", false);
+        if (r.hollow && r.shape.type != Shape::Type::box && r.shape.type != Shape::Type::sphere)
+          wt.fail("hollow", "only a box or a sphere can be hollow");
+        int g = -1;
+        for (size_t k = 0; k < ph.groups.size(); ++k)
+          if (ph.groups[k].name == group) g = static_cast<int>(k);
+        if (g < 0) {
+          if (ph.groups.size() >= static_cast<size_t>(kMaxGroups))
+            wt.fail_table("at most " + std::to_string(kMaxGroups) +
+                          " wall groups; give entries that move together the same 'group'");
+          WallGroupSetup gs;
+          gs.name = group;
+          for (int d = 0; d < 3; ++d) gs.velocity[d] = velocity[d];
+          ph.groups.push_back(gs);
+          g = static_cast<int>(ph.groups.size()) - 1;
+        } else if (has_velocity) {
+          for (int d = 0; d < ph.dim; ++d)
+            if (ph.groups[g].velocity[d] != velocity[d])
+              wt.fail("velocity", "differs from the velocity of group '" + group + "' given earlier");
+        }
         wt.finish();
-        if (ph.groups.size() >= static_cast<size_t>(kMaxGroups))
-          wt.fail_table("at most " + std::to_string(kMaxGroups) + " [[wall]] entries");
-        r.group = static_cast<int>(ph.groups.size());
-        ph.groups.push_back(g);
+        r.group = g;
         c.walls.push_back(r);
       }
     if (ph.groups.empty()) ph.groups.push_back(WallGroupSetup{"none", {0, 0, 0}});

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <unordered_map>
 
 #include "io/io_error.hpp"
 #include "io/particle_io.hpp"
@@ -69,6 +68,18 @@ void for_lattice_points(const Lattice& L, const Shape& s, int dim, Visit&& visit
       }
 }
 
+// Distance from x to the surface of a box or sphere it lies in (for hollow walls).
+double depth_inside(const Shape& s, int dim, const double x[3]) {
+  if (s.type == Shape::Type::sphere) {
+    double r2 = 0;
+    for (int d = 0; d < dim; ++d) r2 += (x[d] - s.centre[d]) * (x[d] - s.centre[d]);
+    return s.radius - std::sqrt(r2);
+  }
+  double depth = 1e300;
+  for (int d = 0; d < dim; ++d) depth = std::min({depth, x[d] - s.min[d], s.max[d] - x[d]});
+  return depth;
+}
+
 void add_file_points(const Shape& s, const CaseConfig& c, uint32_t tag, double rho0, std::vector<Point>& out,
                      const std::string& where) {
   VtuData f;
@@ -101,8 +112,22 @@ void add_file_points(const Shape& s, const CaseConfig& c, uint32_t tag, double r
 ParticleSet build_particles(const CaseConfig& c) {
   const PhysicsSetup& s = c.physics;
   const Lattice L(s);
-  std::unordered_map<int64_t, Point> lattice;  // lattice key -> particle
-  std::vector<Point> loose;                    // file particles
+  // Every lattice point a region claims, in claim order; sorting by (key, wall, order) and keeping the
+  // last claim of each key applies the rules (later regions win, walls win over fluid) without a hash
+  // map, which matters at tens of millions of points.
+  struct Claim {
+    int64_t key;
+    uint32_t rank;  // wall flag in the top bit, then claim order
+    uint32_t point;
+  };
+  std::vector<Claim> claims;
+  std::vector<Point> points;
+  std::vector<Point> loose;  // file particles
+  uint32_t order = 0;
+  auto claim = [&](int64_t key, const Point& p) {
+    claims.push_back({key, (Tag::is_wall(p.tag) ? 0x80000000u : 0u) | order++, static_cast<uint32_t>(points.size())});
+    points.push_back(p);
+  };
 
   for (const auto& r : c.fluids) {
     const uint32_t tag = Tag::make(Kind::fluid, static_cast<uint32_t>(r.phase), 0);
@@ -112,8 +137,7 @@ ParticleSet build_particles(const CaseConfig& c) {
       continue;
     }
     for_lattice_points(L, r.shape, s.dim, [&](int64_t key, const double x[3]) {
-      Point p{{x[0], x[1], x[2]}, {r.velocity[0], r.velocity[1], r.velocity[2]}, tag, rho0};
-      lattice[key] = p;
+      claim(key, Point{{x[0], x[1], x[2]}, {r.velocity[0], r.velocity[1], r.velocity[2]}, tag, rho0});
     });
   }
   for (const auto& w : c.walls) {
@@ -123,14 +147,15 @@ ParticleSet build_particles(const CaseConfig& c) {
       add_file_points(w.shape, c, tag, rho0, loose, w.where);
       continue;
     }
+    const double skin = c.wall_layers * s.dp;
     for_lattice_points(L, w.shape, s.dim, [&](int64_t key, const double x[3]) {
-      lattice[key] = Point{{x[0], x[1], x[2]}, {0, 0, 0}, tag, rho0};
+      if (w.hollow && depth_inside(w.shape, s.dim, x) > skin) return;
+      claim(key, Point{{x[0], x[1], x[2]}, {0, 0, 0}, tag, rho0});
     });
   }
-
-  // Deterministic order: lattice points by key, then file points.
-  std::vector<std::pair<int64_t, Point>> sorted(lattice.begin(), lattice.end());
-  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(claims.begin(), claims.end(), [](const Claim& a, const Claim& b) {
+    return a.key != b.key ? a.key < b.key : a.rank < b.rank;
+  });
 
   ParticleSet ps;
   ps.dim = s.dim;
@@ -140,13 +165,13 @@ ParticleSet build_particles(const CaseConfig& c) {
                           Tag::is_fluid(p.tag) ? p.v[2] : 0.0};
     ps.add(p.x, v0, p.rho0, p.rho0 * vol, p.tag);
   };
-  for (const auto& [k, p] : sorted) add(p);
+  for (size_t k = 0; k < claims.size(); ++k)
+    if (k + 1 == claims.size() || claims[k + 1].key != claims[k].key) add(points[claims[k].point]);
   for (const auto& p : loose) add(p);
 
   if (ps.count(Kind::fluid) == 0)
-    throw CaseError(c.file.string() +
-                    ": the [[fluid]] regions contain no particle (regions outside the domain, or "
-                    "smaller than dp?)");
+    throw CaseError(c.file.string() + ": the [[fluid]] regions contain no particle (regions outside the domain, or "
+                                      "smaller than dp?)");
   return ps;
 }
 

@@ -33,6 +33,17 @@ PSPH_HD T square(T a) {
   return a * a;
 }
 
+// A load of data that no thread writes during the current kernel (a neighbour's state): through the
+// read-only data cache on the GPU, a plain load on the host.
+template <class T>
+PSPH_HD T read_only(const T* p) {
+#if PSPH_DEVICE_CODE
+  return __ldg(p);
+#else
+  return *p;
+#endif
+}
+
 // sqrt/pow that pick the float or double device intrinsic by argument type.
 PSPH_HD float sqrt_of(float x) { return sqrtf(x); }
 PSPH_HD double sqrt_of(double x) { return sqrt(x); }

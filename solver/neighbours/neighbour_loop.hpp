@@ -10,30 +10,39 @@ namespace porosph {
 // Calls visit(cell_key, shift) for the own cell and each existing adjacent cell (periodic wrap applied).
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key, Visit&& visit) {
-  int c[D];
-  g.cell_of_key(own_key, c);
-  int n[D];
-  Vec<Real, D> shift;
+  // Scalar cell coordinates (no small arrays indexed in loops): keeps everything in registers on the GPU.
+  const int nx = g.ncell[0], ny = g.ncell[1], nz = D == 3 ? g.ncell[D - 1] : 1;
+  const int cx = static_cast<int>(own_key % static_cast<uint32_t>(nx));
+  const int cy = static_cast<int>((own_key / static_cast<uint32_t>(nx)) % static_cast<uint32_t>(ny));
+  const int cz = D == 3 ? static_cast<int>(own_key / (static_cast<uint32_t>(nx) * static_cast<uint32_t>(ny))) : 0;
+  const bool px = g.periodic(0), py = g.periodic(1), pz = D == 3 && g.periodic(D - 1);
   const int R = g.reach;
   const int zlo = D == 3 ? -R : 0, zhi = D == 3 ? R : 0;
   for (int dz = zlo; dz <= zhi; ++dz) {
+    int z = cz + dz;
+    if (z < 0 || z >= nz) {
+      if (!pz) continue;
+      z += z < 0 ? nz : -nz;
+    }
     for (int dy = -R; dy <= R; ++dy) {
+      int y = cy + dy;
+      if (y < 0 || y >= ny) {
+        if (!py) continue;
+        y += y < 0 ? ny : -ny;
+      }
       for (int dx = -R; dx <= R; ++dx) {
-        const int off[3] = {dx, dy, dz};
-        bool valid = true;
-        for (int d = 0; d < D; ++d) {
-          int v = c[d] + off[d];
-          if (v < 0 || v >= g.ncell[d]) {
-            if (!g.periodic(d)) {
-              valid = false;
-              break;
-            }
-            v = v < 0 ? v + g.ncell[d] : v - g.ncell[d];
-          }
-          n[d] = v;
-          shift[d] = -static_cast<Real>(off[d]) * g.cell_size_r[d];
+        int x = cx + dx;
+        if (x < 0 || x >= nx) {
+          if (!px) continue;
+          x += x < 0 ? nx : -nx;
         }
-        if (valid) visit(g.key_of(n), shift);
+        Vec<Real, D> shift;
+        shift[0] = -static_cast<Real>(dx) * g.cell_size_r[0];
+        shift[1] = -static_cast<Real>(dy) * g.cell_size_r[1];
+        if constexpr (D == 3) shift[D - 1] = -static_cast<Real>(dz) * g.cell_size_r[D - 1];
+        const uint32_t key = static_cast<uint32_t>(x) +
+                             static_cast<uint32_t>(nx) * (static_cast<uint32_t>(y) + static_cast<uint32_t>(ny) * static_cast<uint32_t>(z));
+        visit(key, shift);
       }
     }
   }
@@ -43,13 +52,19 @@ PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_start, const uint32_t* cell_end,
                                 uint32_t own_key, Visit&& visit) {
-  if (g.cell_relative) {
+  // GPU code is built for cell-relative storage only (the CUDA backend always uses it), which keeps the
+  // row sweep's small arrays out of its kernels.
+#if !PSPH_DEVICE_CODE
+  if (g.cell_relative)
+#endif
+  {
     for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
       const uint32_t end = cell_end[k];
       for (uint32_t j = cell_start[k]; j < end; ++j) visit(j, shift);
     });
     return;
   }
+#if !PSPH_DEVICE_CODE
   // Positions relative to the domain origin: a shift is only a periodic image, and the cells of one
   // x-row are consecutive keys whose particles form one index range (cell_start/cell_end of a counting
   // sort are prefix sums, so empty cells do not break the range).
@@ -106,6 +121,7 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
       }
     }
   }
+#endif
 }
 
 // Every j != self with |r_ij|^2 < support2, as visit(j, r_ij, r2). (Compacting the candidates into a
@@ -118,7 +134,7 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
   for_each_neighbour(g, cell_start, cell_end, own_key, [&](uint32_t j, const V& shift) {
     if (j == self) return;
     V rij;
-    for (int d = 0; d < D; ++d) rij[d] = ri[d] - rel[d][j] + shift[d];
+    for (int d = 0; d < D; ++d) rij[d] = ri[d] - read_only(rel[d] + j) + shift[d];
     const Real r2 = norm2(rij);
     if (r2 < support2) visit(j, rij, r2);
   });

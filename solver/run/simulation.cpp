@@ -12,6 +12,7 @@
 #include "io/history.hpp"
 #include "io/particle_io.hpp"
 #include "io/pvd.hpp"
+#include "run/async_output.hpp"
 #include "run/progress.hpp"
 
 namespace porosph {
@@ -83,12 +84,18 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   const std::vector<double> schedule = output_schedule(cfg.time);
   size_t next_out = 0;
   int frame = 0;
+  AsyncOutput writer;
+  ParticleSet snapshot;
+  // The state is copied off the backend here; encoding and writing happen while the next steps run.
   auto write_output = [&](double t) {
-    backend->download(ps);
+    writer.wait();
+    backend->download(snapshot);
     char name[64];
     std::snprintf(name, sizeof name, "particles_%04d.vtu", frame++);
-    write_vtu(sum.output_dir / name, particles_to_vtu(ps, phys));
-    pvd.add(t, name);
+    writer.submit([&, t, file = std::string(name)] {
+      write_vtu(sum.output_dir / file, particles_to_vtu(snapshot, phys));
+      pvd.add(t, file);
+    });
   };
   auto write_history = [&](double t, uint64_t step, double dt) {
     const Totals tot = backend->totals();
@@ -101,6 +108,7 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     // Keep what is written; add the state at failure for inspection.
     std::string where;
     try {
+      writer.wait();
       backend->download(ps);
       where = describe_bad_particle(ps, bad_id);
       write_vtu(sum.output_dir / "failure.vtu", particles_to_vtu(ps, phys));
@@ -155,6 +163,7 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     progress.update(t, step, dt, sum.particles, hit && next_out == schedule.size());
   }
   progress.finish();
+  writer.wait();
   sum.steps = step;
   sum.time = t;
   sum.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();

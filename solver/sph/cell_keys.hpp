@@ -5,24 +5,76 @@
 
 namespace porosph {
 
+// Bins one position: wrap into the periodic box, cell key (total_cells when outside), and the offset
+// from the cell corner or the domain origin (CellGrid::cell_relative).
+template <int D, class Real>
+PSPH_HD void bin_point(const CellGrid<D, Real>& g, double x[D], uint32_t& key, Real rel[D]) {
+  for (int d = 0; d < D; ++d) x[d] = g.wrap(x[d], d);
+  int c[D];
+  if (!g.cell_of(x, c)) {
+    key = g.total_cells;  // sorts last, seen by nobody, counted as lost
+    for (int d = 0; d < D; ++d) rel[d] = Real(0);
+    return;
+  }
+  key = g.key_of(c);
+  for (int d = 0; d < D; ++d) rel[d] = static_cast<Real>(x[d] - g.rel_origin(c[d], d));
+}
+
 template <int D, class Real>
 struct CellKeyFunctor {
   ParticleView<D, Real> p;
 
   PSPH_HD void operator()(uint32_t i) const {
-    double x[D];
-    for (int d = 0; d < D; ++d) {
-      x[d] = p.grid.wrap(p.pos[d][i], d);
-      p.pos[d][i] = x[d];
-    }
+    if (p.grid.cell_relative)
+      rebin(i);
+    else
+      bin_absolute(i);
+  }
+
+  // Cell-relative storage (GPU): the key and rel are the position. A particle that left its cell moves
+  // to the cell it is in now; rel is re-expressed from that cell's corner (exact: it only loses whole
+  // cells), and a periodic index wraps.
+  PSPH_HD void rebin(uint32_t i) const {
+    const uint32_t k = p.key[i];
+    if (k == p.grid.total_cells) return;  // lost particles stay lost
     int c[D];
-    if (!p.grid.cell_of(x, c)) {
-      p.key[i] = p.grid.total_cells;  // sorts last, seen by nobody, counted as lost
-      for (int d = 0; d < D; ++d) p.rel[d][i] = Real(0);
-      return;
+    p.grid.cell_of_key(k, c);
+    bool inside = true;
+    for (int d = 0; d < D; ++d) {
+      Real r = p.rel[d][i];
+      const Real cs = p.grid.cell_size_r[d];
+      if (!(r >= Real(0) && r < cs)) {
+        if (!(r == r) || !(r - r == Real(0))) {  // NaN or Inf: nothing to bin
+          inside = false;
+          break;
+        }
+        int shift = static_cast<int>(floor(static_cast<double>(r) * p.grid.inv_cell_size[d]));
+        r -= static_cast<Real>(shift) * cs;
+        if (r < Real(0)) r += cs, --shift;   // rounding at the cell edges
+        if (r >= cs) r -= cs, ++shift;
+        c[d] += shift;
+        if (p.grid.periodic(d)) {
+          c[d] %= p.grid.ncell[d];
+          if (c[d] < 0) c[d] += p.grid.ncell[d];
+        } else if (c[d] < 0 || c[d] >= p.grid.ncell[d]) {
+          inside = false;
+        }
+        p.rel[d][i] = r;
+      }
     }
-    p.key[i] = p.grid.key_of(c);
-    for (int d = 0; d < D; ++d) p.rel[d][i] = static_cast<Real>(x[d] - p.grid.rel_origin(c[d], d));
+    p.key[i] = inside ? p.grid.key_of(c) : p.grid.total_cells;
+  }
+
+  // Absolute storage (CPU, double): wrap, bin, and derive rel from the domain origin.
+  PSPH_HD void bin_absolute(uint32_t i) const {
+    double x[D];
+    Real r[D];
+    for (int d = 0; d < D; ++d) x[d] = p.pos[d][i];
+    bin_point(p.grid, x, p.key[i], r);
+    for (int d = 0; d < D; ++d) {
+      p.pos[d][i] = x[d];
+      p.rel[d][i] = r[d];
+    }
   }
 };
 

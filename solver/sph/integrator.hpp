@@ -40,11 +40,11 @@ struct AdvanceFunctor {
       for (int d = 0; d < D; ++d) {
         const Real v = p.vel[d][i] + static_cast<Real>(dt) * p.acc[d][i];
         p.vel[d][i] = v;
-        p.pos[d][i] += dt * static_cast<double>(s.xsph ? v + p.xsph[d][i] : v);
+        p.displace(i, d, dt * static_cast<double>(s.xsph ? v + p.xsph[d][i] : v));
       }
     } else {
       const auto& g = s.group[Tag::group(t)];
-      for (int d = 0; d < D; ++d) p.pos[d][i] += dt * static_cast<double>(g.velocity[d]);
+      for (int d = 0; d < D; ++d) p.displace(i, d, dt * static_cast<double>(g.velocity[d]));
     }
   }
 };
@@ -65,7 +65,7 @@ struct VerletUpdateFunctor {
       for (int d = 0; d < D; ++d) {
         const Real v = p.vel[d][i], a = p.acc[d][i];
         const Real dr = static_cast<Real>(dt) * (s.xsph ? v + p.xsph[d][i] : v) + Real(0.5) * dtr * dtr * a;
-        p.pos[d][i] += static_cast<double>(dr);
+        p.displace(i, d, static_cast<double>(dr));
         p.vel[d][i] = euler ? v + dtr * a : vel_prev[d][i] + Real(2) * dtr * a;
         vel_prev[d][i] = v;
       }
@@ -74,7 +74,7 @@ struct VerletUpdateFunctor {
       rho_prev[i] = r;
     } else {
       const auto& g = s.group[Tag::group(t)];
-      for (int d = 0; d < D; ++d) p.pos[d][i] += dt * static_cast<double>(g.velocity[d]);
+      for (int d = 0; d < D; ++d) p.displace(i, d, dt * static_cast<double>(g.velocity[d]));
     }
   }
 };

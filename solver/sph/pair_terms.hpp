@@ -33,10 +33,10 @@ struct PairTerms {
   // drho_i/dt contribution of neighbour j at r_ij (r2 = |r_ij|^2, f: grad_i W_ij = f r_ij).
   PSPH_HD void continuity(uint32_t j, uint32_t tj, const V& rij, Real r2, Real f, Real& drho) const {
     const bool j_fluid = Tag::is_fluid(tj);
-    const Real m_j = p.mass[j];
-    const Real rho_j = p.rho[j];
+    const Real m_j = read_only(p.mass + j);
+    const Real rho_j = read_only(p.rho + j);
     // A wall enters with its prescribed velocity: no penetration, whatever its ghost velocity is.
-    const V vj = j_fluid ? PV::load(p.vel, j) : s.group[Tag::group(tj)].velocity;
+    const V vj = j_fluid ? PV::load_ro(p.vel, j) : s.group[Tag::group(tj)].velocity;
     drho += continuity_pair(s.continuity_form, m_j, rho_i, rho_j) * f * dot(vi - vj, rij);
     if (j_fluid && s.density_diffusion == DensityDiffusion::molteni)
       drho += density_diffusion_pair(s.delta_h_c0, m_j, rho_i, rho_j, r2 * f, r2, s.eta2);
@@ -46,10 +46,10 @@ struct PairTerms {
   PSPH_HD void momentum(uint32_t j, uint32_t tj, const V& rij, Real r2, Real f, V& acc, V& xs) const {
     const bool j_fluid = Tag::is_fluid(tj);
     const PhaseParams<Real>& ph_j = s.phase[Tag::phase(tj)];
-    const Real rho_j = p.rho[j];
-    const Real m_j = p.mass[j];
-    const V vij = vi - PV::load(p.vel, j);  // a wall carries its ghost velocity here
-    Real coef = pressure_pair(s.pressure_form, m_j, p_i, p.pressure[j], rho_i, rho_j);
+    const Real rho_j = read_only(p.rho + j);
+    const Real m_j = read_only(p.mass + j);
+    const V vij = vi - PV::load_ro(p.vel, j);  // a wall carries its ghost velocity here
+    Real coef = pressure_pair(s.pressure_form, m_j, p_i, read_only(p.pressure + j), rho_i, rho_j);
     if (s.artificial)
       coef += artificial_viscosity_pair(s.artificial_alpha, s.h, m_j, c_i, ph_j.eos.c0, rho_i, rho_j, dot(vij, rij), r2,
                                         s.eta2);

@@ -24,9 +24,23 @@ struct ParticleView {
   const uint32_t* cell_end;
   CellGrid<D, Real> grid;
 
+  // Moves particle i by dr along d in whichever storage holds its position.
+  PSPH_HD void displace(uint32_t i, int d, double dr) const {
+    if (grid.cell_relative)
+      rel[d][i] += static_cast<Real>(dr);
+    else
+      pos[d][i] += dr;
+  }
+
   PSPH_HD static Vec<Real, D> load(Real* const a[D], uint32_t i) {
     Vec<Real, D> v;
     for (int d = 0; d < D; ++d) v[d] = a[d][i];
+    return v;
+  }
+  // A neighbour's vector (read-only during the sweep).
+  PSPH_HD static Vec<Real, D> load_ro(Real* const a[D], uint32_t j) {
+    Vec<Real, D> v;
+    for (int d = 0; d < D; ++d) v[d] = read_only(a[d] + j);
     return v;
   }
   PSPH_HD static void store(Real* const a[D], uint32_t i, const Vec<Real, D>& v) {

@@ -27,7 +27,7 @@ struct FluidPass {
     V acc = V::zero(), xs = V::zero();
     for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
                               [&](uint32_t j, const V& rij, Real r2) {
-                                const uint32_t tj = p.tag[j];
+                                const uint32_t tj = read_only(p.tag + j);
                                 const Real f = s.kernel.f(r2);
                                 if constexpr (do_cont) t.continuity(j, tj, rij, r2, f, drho);
                                 if constexpr (do_mom) t.momentum(j, tj, rij, r2, f, acc, xs);

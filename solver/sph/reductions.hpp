@@ -19,7 +19,7 @@ struct StepStatsFunctor {
     double v2 = 0, a2 = 0;
     bool finite = true;
     for (int d = 0; d < D; ++d) {
-      const double v = p.vel[d][i], a = p.acc[d][i], x = p.pos[d][i];
+      const double v = p.vel[d][i], a = p.acc[d][i], x = p.grid.cell_relative ? p.rel[d][i] : p.pos[d][i];
       v2 += v * v;
       a2 += a * a;
       finite = finite && (x - x == 0.0);

@@ -2,6 +2,7 @@
 // The SPH time step, written once for every backend. An Exec (OmpExec, CudaExec) supplies memory,
 // parallel loops, reductions and the cell sort; the functors in this folder supply the physics.
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -36,9 +37,12 @@ class Stepper {
       for (uint32_t i = 0; i < n_; ++i) tmp[i] = static_cast<Real>(src[i]);
       exec_.upload(b, tmp.data(), n_);
     };
+    const bool cell_mode = grid_.cell_relative;
     for (int d = 0; d < D; ++d) {
-      pos_[d] = exec_.template alloc<double>(n_);
-      exec_.upload(pos_[d], ps.pos[d].data(), n_);
+      if (!cell_mode) {
+        pos_[d] = exec_.template alloc<double>(n_);
+        exec_.upload(pos_[d], ps.pos[d].data(), n_);
+      }
       rel_[d] = exec_.template alloc<Real>(n_);
       vel_[d] = exec_.template alloc<Real>(n_);
       up_real(vel_[d], ps.vel[d]);
@@ -56,10 +60,11 @@ class Stepper {
     id_ = exec_.template alloc<uint32_t>(n_);
     exec_.upload(id_, ps.id.data(), n_);
     key_ = exec_.template alloc<uint32_t>(n_);
+    if (cell_mode) upload_cell_positions(ps);
     perm_ = exec_.template alloc<uint32_t>(n_);
     cell_start_ = exec_.template alloc<uint32_t>(grid_.total_cells + 1);
     cell_end_ = exec_.template alloc<uint32_t>(grid_.total_cells + 1);
-    tmp_d_ = exec_.template alloc<double>(n_);
+    if (!cell_mode) tmp_d_ = exec_.template alloc<double>(n_);
     tmp_r_ = exec_.template alloc<Real>(n_);
     tmp_u_ = exec_.template alloc<uint32_t>(n_);
     for (int d = 0; d < D; ++d) exec_.fill(acc_[d], n_, Real(0));
@@ -140,9 +145,27 @@ class Stepper {
       dst.assign(n_, 0.0);
       for (uint32_t i = 0; i < n_; ++i) dst[id[i]] = static_cast<double>(src_host[i]);
     };
+    std::vector<uint32_t> key;
+    if (grid_.cell_relative) {
+      key.resize(n_);
+      exec_.download(key.data(), key_, n_);
+    }
     for (int d = 0; d < 3; ++d) {
       if (d < D) {
-        exec_.download(dbuf.data(), pos_[d], n_);
+        if (grid_.cell_relative) {
+          exec_.download(rbuf.data(), rel_[d], n_);
+          for (uint32_t i = 0; i < n_; ++i) {
+            int c[D];
+            if (key[i] == grid_.total_cells) {
+              dbuf[i] = std::nan("");
+              continue;
+            }
+            grid_.cell_of_key(key[i], c);
+            dbuf[i] = grid_.cell_origin(c[d], d) + static_cast<double>(rbuf[i]);
+          }
+        } else {
+          exec_.download(dbuf.data(), pos_[d], n_);
+        }
         place(ps.pos[d], dbuf);
         exec_.download(rbuf.data(), vel_[d], n_);
         place(ps.vel[d], rbuf);
@@ -167,7 +190,7 @@ class Stepper {
     ParticleView<D, Real> v;
     v.n = n_;
     for (int d = 0; d < D; ++d) {
-      v.pos[d] = pos_[d].data();
+      v.pos[d] = grid_.cell_relative ? nullptr : pos_[d].data();
       v.rel[d] = rel_[d].data();
       v.vel[d] = vel_[d].data();
       v.acc[d] = acc_[d].data();
@@ -192,7 +215,7 @@ class Stepper {
     exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
     exec_.sort_cells(n_, grid_.total_cells + 1, key_.data(), perm_.data(), cell_start_.data(), cell_end_.data());
     for (int d = 0; d < D; ++d) {
-      permute(pos_[d], tmp_d_);
+      if (!grid_.cell_relative) permute(pos_[d], tmp_d_);
       permute(rel_[d], tmp_r_);
       permute(vel_[d], tmp_r_);
     }
@@ -204,6 +227,22 @@ class Stepper {
     }
     permute(tag_, tmp_u_);
     permute(id_, tmp_u_);
+  }
+
+  // Cell-relative storage: the host bins the initial positions (double) into cell keys and offsets.
+  void upload_cell_positions(const ParticleSet& ps) {
+    std::vector<uint32_t> key(n_);
+    std::vector<Real> rel[D];
+    for (int d = 0; d < D; ++d) rel[d].resize(n_);
+    for (uint32_t i = 0; i < n_; ++i) {
+      double x[D];
+      Real r[D];
+      for (int d = 0; d < D; ++d) x[d] = ps.pos[d][i];
+      bin_point(grid_, x, key[i], r);
+      for (int d = 0; d < D; ++d) rel[d][i] = r[d];
+    }
+    exec_.upload(key_, key.data(), n_);
+    for (int d = 0; d < D; ++d) exec_.upload(rel_[d], rel[d].data(), n_);
   }
 
   void lap(int stage = -1) {

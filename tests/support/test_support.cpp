@@ -71,7 +71,7 @@ RunSummary run_quietly(const std::filesystem::path& case_path, const std::vector
 }
 
 bool device_usable(const std::string& device) {
-  if (device == "cpu") return true;
+  if (device == "cpu" || device == "cpu-float") return true;
   return cuda_device_available();
 }
 

@@ -48,8 +48,41 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   }
   v.key = key.data();
   v.grid = grid;
+  // Bin from scratch; in cell-relative mode, also move every particle by up to two cells and re-bin, which
+  // must agree with binning the moved positions from scratch.
+  for (uint32_t i = 0; i < n; ++i) {
+    double x[D], r[D];
+    for (int d = 0; d < D; ++d) x[d] = pos[d][i];
+    bin_point(grid, x, key[i], r);
+    for (int d = 0; d < D; ++d) {
+      pos[d][i] = x[d];
+      rel[d][i] = r[d];
+    }
+  }
   OmpExec exec(2);
-  exec.for_each(n, CellKeyFunctor<D, double>{v});
+  if (cell_relative) {
+    std::uniform_real_distribution<double> jump(-2.0, 2.0);
+    for (uint32_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) {
+        const double dx = jump(rng) * grid.cell_size[d] * (periodic[d] ? 1.0 : 0.0);
+        pos[d][i] += dx;
+        rel[d][i] += dx;
+      }
+    exec.for_each(n, CellKeyFunctor<D, double>{v});
+    for (uint32_t i = 0; i < n; ++i) {
+      double x[D], r[D];
+      uint32_t k;
+      for (int d = 0; d < D; ++d) x[d] = pos[d][i];
+      bin_point(grid, x, k, r);
+      ASSERT_EQ(key[i], k) << "rebinned particle " << i;
+      for (int d = 0; d < D; ++d) {
+        ASSERT_NEAR(rel[d][i], r[d], 1e-12 * grid.cell_size[d]);
+        pos[d][i] = x[d];
+      }
+    }
+  } else {
+    exec.for_each(n, CellKeyFunctor<D, double>{v});
+  }
   for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.total_cells) << "particle " << i << " lost";
   exec.sort_cells(n, grid.total_cells + 1, key.data(), perm.data(), start.data(), end.data());
   ASSERT_TRUE(std::is_sorted(key.begin(), key.end()));

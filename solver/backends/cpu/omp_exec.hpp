@@ -20,8 +20,10 @@ class OmpExec {
 
   template <class T>
   Buffer<T> alloc(size_t n) {
+    bytes_ += n * sizeof(T);
     return Buffer<T>(n);
   }
+  size_t allocated_bytes() const { return bytes_ + count_.capacity() * sizeof(uint32_t); }
   template <class T>
   void upload(Buffer<T>& dst, const T* src, size_t n) {
     std::copy(src, src + n, dst.begin());
@@ -80,6 +82,7 @@ class OmpExec {
  private:
   int threads_;
   std::vector<uint32_t> count_;
+  size_t bytes_ = 0;
 };
 
 }  // namespace porosph

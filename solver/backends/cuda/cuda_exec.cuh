@@ -112,8 +112,12 @@ class CudaExec {
 
   template <class T>
   Buffer<T> alloc(size_t n) {
+    bytes_ += n * sizeof(T);
     return Buffer<T>(n);
   }
+  // Bytes requested through alloc and held as sort scratch (buffers replaced by moves are not subtracted:
+  // the Stepper allocates each array once).
+  size_t allocated_bytes() const { return bytes_ + sort_bytes_; }
   template <class T>
   void upload(Buffer<T>& dst, const T* src, size_t n) {
     cuda_check(cudaMemcpyAsync(dst.data(), src, n * sizeof(T), cudaMemcpyHostToDevice, stream_), "upload");
@@ -156,30 +160,33 @@ class CudaExec {
     return r;
   }
 
+  // CUB radix sort of (key, index) pairs in double-buffer mode, whose scratch is tiny; only the bits
+  // that cell keys use are sorted.
   void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start,
                   uint32_t* cell_end) {
     if (sort_n_ < n) {
       keys_alt_ = Buffer<uint32_t>(n);
       iota_ = Buffer<uint32_t>(n);
       sort_n_ = n;
+      sort_bytes_ = 2 * n * sizeof(uint32_t) + sort_temp_bytes_;
     }
     iota_kernel<<<blocks(n), kThreads, 0, stream_>>>(iota_.data(), n);
     check_launch("iota");
     int end_bit = 1;
     while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
+    cub::DoubleBuffer<uint32_t> k(keys, keys_alt_.data()), v(iota_.data(), perm);
     size_t temp = 0;
-    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, keys, keys_alt_.data(), iota_.data(), perm, n, 0, end_bit,
-                                               stream_),
-               "SortPairs size");
+    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, k, v, n, 0, end_bit, stream_), "SortPairs size");
     if (temp > sort_temp_bytes_) {
       sort_temp_ = Buffer<unsigned char>(temp);
       sort_temp_bytes_ = temp;
+      sort_bytes_ = 2 * n * sizeof(uint32_t) + temp;
     }
-    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, keys, keys_alt_.data(), iota_.data(), perm, n,
-                                               0, end_bit, stream_),
-               "SortPairs");
-    cuda_check(cudaMemcpyAsync(keys, keys_alt_.data(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_),
-               "keys copy");
+    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, k, v, n, 0, end_bit, stream_), "SortPairs");
+    if (k.Current() != keys)
+      cuda_check(cudaMemcpyAsync(keys, k.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "keys");
+    if (v.Current() != perm)
+      cuda_check(cudaMemcpyAsync(perm, v.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "perm");
     cuda_check(cudaMemsetAsync(cell_start, 0, nkeys * sizeof(uint32_t), stream_), "memset");
     cuda_check(cudaMemsetAsync(cell_end, 0, nkeys * sizeof(uint32_t), stream_), "memset");
     cell_range_kernel<<<blocks(n), kThreads, 0, stream_>>>(keys, n, cell_start, cell_end);
@@ -203,6 +210,7 @@ class CudaExec {
   size_t reduce_bytes_ = 0, sort_temp_bytes_ = 0;
   Buffer<uint32_t> keys_alt_, iota_;
   uint32_t sort_n_ = 0;
+  size_t bytes_ = 0, sort_bytes_ = 0;
 };
 
 }  // namespace porosph

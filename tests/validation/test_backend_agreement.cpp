@@ -1,0 +1,71 @@
+// The float backends against the double CPU backend on the same case and the same number of steps:
+// Poiseuille start-up at test resolution, velocities compared particle by particle (by id).
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "backends/backend.hpp"
+#include "case/particle_builder.hpp"
+#include "support/test_support.hpp"
+
+using namespace porosph;
+using namespace porosph::test;
+
+namespace {
+
+// Relative L2 difference of u after `steps` fixed steps of a channel case on two backends.
+double velocity_difference(const std::string& tutorial, const std::string& a, const std::string& b, int steps,
+                           double* mass_drift_b) {
+  const CaseConfig cfg =
+      read_case(source_root() / "tutorials" / tutorial, {"particles.dp=5e-5", "time.dt=1.5e-5"});
+  const ParticleSet ps = build_particles(cfg);
+  ParticleSet out[2];
+  const std::string dev[2] = {a, b};
+  for (int k = 0; k < 2; ++k) {
+    auto be = make_backend(cfg.physics, BackendOptions{dev[k], 2, 0});
+    be->upload(ps);
+    const double m0 = be->totals().mass[0];
+    for (int s = 0; s < steps; ++s) be->step(cfg.time.dt_fixed);
+    if (k == 1) *mass_drift_b = std::abs(be->totals().mass[0] - m0) / m0;
+    be->download(out[k]);
+  }
+  double num = 0, den = 0;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    if (!Tag::is_fluid(ps.tag[i])) continue;
+    for (int d = 0; d < 2; ++d) {
+      const double da = out[0].vel[d][i], db = out[1].vel[d][i];
+      num += (da - db) * (da - db);
+      den += da * da;
+    }
+  }
+  return std::sqrt(num / den);
+}
+
+}  // namespace
+
+// The GPU's storage and precision (float, cell-relative positions) run on the CPU agree with double.
+TEST(BackendAgreement, CpuFloatMatchesCpuDouble) {
+  double drift = 0;
+  const double diff = velocity_difference("poiseuille", "cpu", "cpu-float", 1000, &drift);
+  std::printf("    cpu-float vs cpu after 1000 steps: relative L2 difference of v %.3e, mass drift %.1e\n", diff, drift);
+  EXPECT_LT(diff, 1e-5);
+  EXPECT_EQ(drift, 0.0);  // particle masses never change
+}
+
+TEST(BackendAgreement, CudaMatchesCpuDouble) {
+  if (!device_usable("cuda")) GTEST_SKIP() << "no CUDA GPU";
+  double drift = 0;
+  const double diff = velocity_difference("poiseuille", "cpu", "cuda", 1000, &drift);
+  std::printf("    cuda vs cpu after 1000 steps: relative L2 difference of v %.3e, mass drift %.1e\n", diff, drift);
+  EXPECT_LT(diff, 1e-5);
+  EXPECT_EQ(drift, 0.0);
+}
+
+TEST(BackendAgreement, CudaMatchesCpuFloat) {
+  if (!device_usable("cuda")) GTEST_SKIP() << "no CUDA GPU";
+  double drift = 0;
+  const double diff = velocity_difference("couette", "cpu-float", "cuda", 1000, &drift);
+  std::printf("    cuda vs cpu-float after 1000 steps: relative L2 difference of v %.3e\n", diff);
+  EXPECT_LT(diff, 1e-5);
+}
