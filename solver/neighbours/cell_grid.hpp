@@ -19,9 +19,17 @@ struct CellGrid {
   // true: rel = position - corner of its cell (precise in float: the GPU); false: rel = position - domain
   // origin (double on the CPU), which lets a row of adjacent cells be swept as one index range.
   bool cell_relative;
-  uint32_t total_cells;  // key value total_cells marks a particle outside the grid
+    uint32_t total_cells;    // cells in the grid
 
-  PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
+    PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
+
+  // Sort keys: a fluid particle's key is its cell index, a wall's is its cell index + total_cells, so
+  // that after sorting all fluid particles precede all walls (GPU warps then hold one kind and the fluid
+  // sweeps skip the wall block whole), and the lost sentinel 2 total_cells comes last.
+  PSPH_HD uint32_t lost_key() const { return 2u * total_cells; }
+  PSPH_HD uint32_t key_count() const { return 2u * total_cells + 1u; }
+  PSPH_HD uint32_t sort_key(uint32_t cell, bool wall) const { return wall ? cell + total_cells : cell; }
+  PSPH_HD uint32_t cell_of_sort_key(uint32_t key) const { return key >= total_cells ? key - total_cells : key; }
 
   PSPH_HD uint32_t key_of(const int c[D]) const {
     uint32_t k = static_cast<uint32_t>(c[D - 1]);

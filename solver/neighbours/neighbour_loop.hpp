@@ -7,7 +7,7 @@
 
 namespace porosph {
 
-// Calls visit(cell_key, shift) for the own cell and each existing adjacent cell (periodic wrap applied).
+// Calls visit(cell, shift) for the own cell and each existing adjacent cell (periodic wrap applied).
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key, Visit&& visit) {
   // Scalar cell coordinates (no small arrays indexed in loops): keeps everything in registers on the GPU.
@@ -48,19 +48,24 @@ PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key
   }
 }
 
-// Every candidate j (the particle itself included) with its shift.
+// Every candidate j (the particle itself included) with its shift: the fluid and the wall particles of
+// each adjacent cell (two key ranges per cell, CellGrid::sort_key).
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_start, const uint32_t* cell_end,
-                                uint32_t own_key, Visit&& visit) {
+                                uint32_t own_sort_key, Visit&& visit) {
+  const uint32_t own_key = g.cell_of_sort_key(own_sort_key);
+  const uint32_t T = g.total_cells;
   // GPU code is built for cell-relative storage only (the CUDA backend always uses it), which keeps the
   // row sweep's small arrays out of its kernels.
 #if !PSPH_DEVICE_CODE
   if (g.cell_relative)
 #endif
   {
-    for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
-      const uint32_t end = cell_end[k];
-      for (uint32_t j = cell_start[k]; j < end; ++j) visit(j, shift);
+        for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
+      for (int block = 0; block < 2; ++block, k += T) {
+        const uint32_t end = cell_end[k];
+        for (uint32_t j = cell_start[k]; j < end; ++j) visit(j, shift);
+      }
     });
     return;
   }
@@ -113,11 +118,14 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
       }
       for (int sgm = 0; sgm < nseg; ++sgm) {
         shift[0] = seg_shift[sgm];
-        n[0] = seg_lo[sgm];
-        const uint32_t j0 = cell_start[g.key_of(n)];
+                n[0] = seg_lo[sgm];
+        const uint32_t k0 = g.key_of(n);
         n[0] = seg_hi[sgm];
-        const uint32_t j1 = cell_end[g.key_of(n)];
-        for (uint32_t j = j0; j < j1; ++j) visit(j, shift);
+        const uint32_t k1 = g.key_of(n);
+        for (uint32_t block = 0; block < 2; ++block) {
+          const uint32_t j1 = cell_end[k1 + block * T];
+          for (uint32_t j = cell_start[k0 + block * T]; j < j1; ++j) visit(j, shift);
+        }
       }
     }
   }

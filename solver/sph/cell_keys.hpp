@@ -1,22 +1,23 @@
 #pragma once
 // Per particle: wrap into the periodic box, find the cell, store the cell key and the position relative
 // to the cell corner or the domain origin (see CellGrid::cell_relative), which the pair loop works with.
+#include "core/particle_tag.hpp"
 #include "sph/particle_view.hpp"
 
 namespace porosph {
 
-// Bins one position: wrap into the periodic box, cell key (total_cells when outside), and the offset
-// from the cell corner or the domain origin (CellGrid::cell_relative).
+// Bins one position: wrap into the periodic box, sort key (CellGrid::sort_key; lost_key() when outside),
+// and the offset from the cell corner or the domain origin (CellGrid::cell_relative).
 template <int D, class Real>
-PSPH_HD void bin_point(const CellGrid<D, Real>& g, double x[D], uint32_t& key, Real rel[D]) {
+PSPH_HD void bin_point(const CellGrid<D, Real>& g, double x[D], bool wall, uint32_t& key, Real rel[D]) {
   for (int d = 0; d < D; ++d) x[d] = g.wrap(x[d], d);
   int c[D];
   if (!g.cell_of(x, c)) {
-    key = g.total_cells;  // sorts last, seen by nobody, counted as lost
+        key = g.lost_key();  // sorts last, seen by nobody, counted as lost
     for (int d = 0; d < D; ++d) rel[d] = Real(0);
     return;
   }
-  key = g.key_of(c);
+    key = g.sort_key(g.key_of(c), wall);
   for (int d = 0; d < D; ++d) rel[d] = static_cast<Real>(x[d] - g.rel_origin(c[d], d));
 }
 
@@ -35,10 +36,11 @@ struct CellKeyFunctor {
   // to the cell it is in now; rel is re-expressed from that cell's corner (exact: it only loses whole
   // cells), and a periodic index wraps.
   PSPH_HD void rebin(uint32_t i) const {
-    const uint32_t k = p.key[i];
-    if (k == p.grid.total_cells) return;  // lost particles stay lost
+        const uint32_t k = p.key[i];
+    if (k == p.grid.lost_key()) return;  // lost particles stay lost
+    const bool wall = k >= p.grid.total_cells;
     int c[D];
-    p.grid.cell_of_key(k, c);
+    p.grid.cell_of_key(p.grid.cell_of_sort_key(k), c);
     bool inside = true;
     for (int d = 0; d < D; ++d) {
       Real r = p.rel[d][i];
@@ -62,7 +64,7 @@ struct CellKeyFunctor {
         p.rel[d][i] = r;
       }
     }
-    p.key[i] = inside ? p.grid.key_of(c) : p.grid.total_cells;
+        p.key[i] = inside ? p.grid.sort_key(p.grid.key_of(c), wall) : p.grid.lost_key();
   }
 
   // Absolute storage (CPU, double): wrap, bin, and derive rel from the domain origin.
@@ -70,7 +72,7 @@ struct CellKeyFunctor {
     double x[D];
     Real r[D];
     for (int d = 0; d < D; ++d) x[d] = p.pos[d][i];
-    bin_point(p.grid, x, p.key[i], r);
+        bin_point(p.grid, x, Tag::is_wall(p.tag[i]), p.key[i], r);
     for (int d = 0; d < D; ++d) {
       p.pos[d][i] = x[d];
       p.rel[d][i] = r[d];

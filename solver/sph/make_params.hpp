@@ -75,7 +75,7 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
     g.cell_size_r[d] = static_cast<Real>(g.cell_size[d]);
     total *= g.ncell[d];
   }
-  if (total > 4.0e9) throw std::invalid_argument("the domain holds too many cells (" + std::to_string(total) + ")");
+  if (total > 2.0e9) throw std::invalid_argument("the domain holds too many cells (" + std::to_string(total) + ")");
   g.total_cells = static_cast<uint32_t>(total);
   return g;
 }

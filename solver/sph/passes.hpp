@@ -18,7 +18,7 @@ struct FluidPass {
   PSPH_HD void operator()(uint32_t i) const {
     using V = Vec<Real, D>;
     using PV = ParticleView<D, Real>;
-    if (!Tag::is_fluid(p.tag[i]) || p.key[i] == p.grid.total_cells) return;
+    if (!Tag::is_fluid(p.tag[i]) || p.key[i] == p.grid.lost_key()) return;
     constexpr bool do_cont = (static_cast<int>(What) & 1) != 0;
     constexpr bool do_mom = (static_cast<int>(What) & 2) != 0;
     const PairTerms<D, Real> t(p, s, i);

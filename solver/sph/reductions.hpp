@@ -11,7 +11,7 @@ struct StepStatsFunctor {
 
   PSPH_HD StepStats operator()(uint32_t i) const {
     StepStats s;
-    if (p.key[i] == p.grid.total_cells) {
+    if (p.key[i] == p.grid.lost_key()) {
       s.lost = 1;
       s.first_bad_id = p.id[i];
     }

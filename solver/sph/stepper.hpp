@@ -62,8 +62,8 @@ class Stepper {
     key_ = exec_.template alloc<uint32_t>(n_);
     if (cell_mode) upload_cell_positions(ps);
     perm_ = exec_.template alloc<uint32_t>(n_);
-    cell_start_ = exec_.template alloc<uint32_t>(grid_.total_cells + 1);
-    cell_end_ = exec_.template alloc<uint32_t>(grid_.total_cells + 1);
+        cell_start_ = exec_.template alloc<uint32_t>(grid_.key_count());
+    cell_end_ = exec_.template alloc<uint32_t>(grid_.key_count());
     if (!cell_mode) tmp_d_ = exec_.template alloc<double>(n_);
     tmp_r_ = exec_.template alloc<Real>(n_);
     tmp_u_ = exec_.template alloc<uint32_t>(n_);
@@ -156,11 +156,11 @@ class Stepper {
           exec_.download(rbuf.data(), rel_[d], n_);
           for (uint32_t i = 0; i < n_; ++i) {
             int c[D];
-            if (key[i] == grid_.total_cells) {
+                        if (key[i] == grid_.lost_key()) {
               dbuf[i] = std::nan("");
               continue;
             }
-            grid_.cell_of_key(key[i], c);
+                        grid_.cell_of_key(grid_.cell_of_sort_key(key[i]), c);
             dbuf[i] = grid_.cell_origin(c[d], d) + static_cast<double>(rbuf[i]);
           }
         } else {
@@ -213,7 +213,7 @@ class Stepper {
   // Cell keys, sort by cell, reorder particle data, cell ranges.
   void rebuild() {
     exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
-    exec_.sort_cells(n_, grid_.total_cells + 1, key_.data(), perm_.data(), cell_start_.data(), cell_end_.data());
+        exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_start_.data(), cell_end_.data());
     for (int d = 0; d < D; ++d) {
       if (!grid_.cell_relative) permute(pos_[d], tmp_d_);
       permute(rel_[d], tmp_r_);
@@ -238,7 +238,7 @@ class Stepper {
       double x[D];
       Real r[D];
       for (int d = 0; d < D; ++d) x[d] = ps.pos[d][i];
-      bin_point(grid_, x, key[i], r);
+            bin_point(grid_, x, Tag::is_wall(ps.tag[i]), key[i], r);
       for (int d = 0; d < D; ++d) rel[d][i] = r[d];
     }
     exec_.upload(key_, key.data(), n_);

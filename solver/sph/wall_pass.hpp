@@ -20,7 +20,7 @@ struct WallPassFunctor {
       p.pressure[i] = s.phase[Tag::phase(ti)].eos.pressure(p.rho[i]);
       return;
     }
-    if (p.key[i] == p.grid.total_cells) return;
+    if (p.key[i] == p.grid.lost_key()) return;
     using V = Vec<Real, D>;
     const V ri = ParticleView<D, Real>::load(p.rel, i);
     AdamiWallSums<Real, D> sums;

@@ -39,21 +39,24 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     for (uint32_t i = 0; i < n; ++i)
       pos[d].push_back(lo[d] + (hi[d] - lo[d]) * (periodic[d] ? 1.2 * u01(rng) - 0.1 : u01(rng)));
   }
-  std::vector<uint32_t> key(n), perm(n), start(grid.total_cells + 1), end(grid.total_cells + 1);
+  std::vector<uint32_t> key(n), perm(n), start(grid.key_count()), end(grid.key_count()), tag(n);
+  // a third of the particles are walls: they sort into the second key block
+  for (uint32_t i = 0; i < n; ++i) tag[i] = Tag::make(u01(rng) < 0.33 ? Kind::wall : Kind::fluid, 0, 0);
   ParticleView<D, double> v{};
   v.n = n;
   for (int d = 0; d < D; ++d) {
     v.pos[d] = pos[d].data();
     v.rel[d] = rel[d].data();
   }
-  v.key = key.data();
+    v.key = key.data();
+  v.tag = tag.data();
   v.grid = grid;
   // Bin from scratch; in cell-relative mode, also move every particle by up to two cells and re-bin, which
   // must agree with binning the moved positions from scratch.
   for (uint32_t i = 0; i < n; ++i) {
     double x[D], r[D];
     for (int d = 0; d < D; ++d) x[d] = pos[d][i];
-    bin_point(grid, x, key[i], r);
+    bin_point(grid, x, Tag::is_wall(tag[i]), key[i], r);
     for (int d = 0; d < D; ++d) {
       pos[d][i] = x[d];
       rel[d][i] = r[d];
@@ -73,7 +76,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       double x[D], r[D];
       uint32_t k;
       for (int d = 0; d < D; ++d) x[d] = pos[d][i];
-      bin_point(grid, x, k, r);
+      bin_point(grid, x, Tag::is_wall(tag[i]), k, r);
       ASSERT_EQ(key[i], k) << "rebinned particle " << i;
       for (int d = 0; d < D; ++d) {
         ASSERT_NEAR(rel[d][i], r[d], 1e-12 * grid.cell_size[d]);
@@ -83,8 +86,8 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   } else {
     exec.for_each(n, CellKeyFunctor<D, double>{v});
   }
-  for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.total_cells) << "particle " << i << " lost";
-  exec.sort_cells(n, grid.total_cells + 1, key.data(), perm.data(), start.data(), end.data());
+  for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.lost_key()) << "particle " << i << " lost";
+  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), start.data(), end.data());
   ASSERT_TRUE(std::is_sorted(key.begin(), key.end()));
   // reorder positions like the stepper does
   for (int d = 0; d < D; ++d) {
@@ -95,9 +98,16 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     }
     pos[d] = a;
     rel[d] = b;
-    v.pos[d] = pos[d].data();
+        v.pos[d] = pos[d].data();
     v.rel[d] = rel[d].data();
   }
+  {
+    std::vector<uint32_t> t(n);
+    for (uint32_t i = 0; i < n; ++i) t[i] = tag[perm[i]];
+    tag = t;
+  }
+  // fluid first, then walls
+  for (uint32_t i = 1; i < n; ++i) ASSERT_FALSE(Tag::is_wall(tag[i - 1]) && Tag::is_fluid(tag[i]));
 
   const double support2 = 4 * s.h * s.h;
   size_t pairs = 0;
