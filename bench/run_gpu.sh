@@ -37,6 +37,9 @@ for dp in ${DAMBREAK_DPS:-0.005 0.004 0.0035 0.003 0.00185}; do
   "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp 2>&1 |
     tee -a "$out/summary.txt"
 done
+log "dambreak3d dp=0.0035, cells of half a support"
+"$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach 2 2>&1 |
+  tee -a "$out/summary.txt"
 log porous_channel2d
 "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
 log dambreak2d

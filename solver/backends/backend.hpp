@@ -34,13 +34,14 @@ class BackendUnavailable : public std::runtime_error {
 struct BackendOptions {
   std::string device = "cpu";  // cpu | cuda | cpu-float (the GPU's storage and precision on the CPU, for tests)
   int threads = 0;             // CPU threads, 0: OpenMP default
-  int gpu = 0;                 // CUDA device index
+    int gpu = 0;                 // CUDA device index
+  int reach = 0;               // neighbour cells per support (1 or 2); 0: the backend's default
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);
-std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads);
-std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads);
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu);
+std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach = 0);
+std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach = 0);
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach = 0);
 bool cuda_backend_compiled();
 bool cuda_device_available(std::string* why = nullptr);
 

@@ -19,14 +19,15 @@ bool cuda_device_available(std::string* why) {
   return true;
 }
 
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu) {
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach) {
+  if (reach == 0) reach = 1;
   auto exec = std::make_unique<CudaExec>(gpu);
   cudaDeviceProp prop{};
   cuda_check(cudaGetDeviceProperties(&prop, gpu), "cudaGetDeviceProperties");
   const std::string desc = std::string("cuda (") + prop.name + ", float)";
   using R = float;
-  if (setup.dim == 2) return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, 1, true);
-  if (setup.dim == 3) return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc, 1, true);
+  if (setup.dim == 2) return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, reach, true);
+  if (setup.dim == 3) return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc, reach, true);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 
