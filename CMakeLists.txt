@@ -49,7 +49,7 @@ target_compile_options(porosph_warnings INTERFACE
   $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>)
 
 add_subdirectory(solver)
-add_subdirectory(meshing)
+add_subdirectory(meshing)  # sets POROSPH_HAVE_GMSH
 add_subdirectory(foamTools)
 
 if(POROSPH_BUILD_TESTS)
