@@ -46,3 +46,8 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_F
 add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
                                        ${POROSPH_SYSTEM_PYTHON})
 set_tests_properties(cli outputs_readable PROPERTIES LABELS endtoend)
+
+# Meshing (porosph-mesh, meshing/tests): only where gmsh's C++ API was found.
+if(TARGET porosph_meshing)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/meshing/tests ${CMAKE_BINARY_DIR}/meshing/tests)
+endif()

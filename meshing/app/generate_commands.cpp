@@ -24,6 +24,7 @@ GenerateCommands::GenerateCommands(CLI::App& parent) {
   array_->add_option("--solid-fraction", solid_fraction_, "grain area (volume) / cell area (volume)")->required();
   array_->add_option("--cell", cell_, "cell side l (the hexagonal cell is l x sqrt(3) l)")->required();
   array_->add_option("--cells", cells_, "cells along x, y[, z] (default 1 each: the unit cell)")->expected(2, 3);
+  array_->add_option("--dp", dp_, "particle spacing: the box is made a whole number of dp (hexagonal: stretched)");
   add_common_options(array_, "all");
 
   random_ = generate_->add_subcommand("random", "random non-overlapping polydisperse grains at a target porosity");
@@ -78,6 +79,7 @@ int GenerateCommands::run() const {
       o.lattice = parse_array_lattice(lattice_);
       o.solid_fraction = solid_fraction_;
       o.cell = cell_;
+      o.dp = dp_;
       if (!cells_.empty() && static_cast<int>(cells_.size()) != dim)
         throw GeneratorError("--cells needs " + std::to_string(dim) + " numbers for a " + std::to_string(dim) +
                              "D array");

@@ -144,11 +144,14 @@ class Loader {
                       " ignored: particles and the OpenFOAM mesh need first-order elements");
       gmsh::option::setNumber("Mesh.ElementOrder", 1);
     }
+    // A meshing error thrown inside gmsh's OpenMP loops would abort the process: have it logged only.
+    gmsh::option::setNumber("General.AbortOnError", 0);
     try {
       with_crash_guard("meshing '" + file_ + "'", kExitBadInput, [&] { gmsh::model::mesh::generate(m_.dim); });
     } catch (const std::string& e) {
       fail("gmsh cannot mesh it: " + gmsh_message(e, session_));
     }
+    gmsh::option::setNumber("General.AbortOnError", 2);
     const std::string last = session_.last_error();
     if (!last.empty()) fail("gmsh cannot mesh it: " + last);
   }

@@ -3,6 +3,7 @@
 #include <gmsh.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <csignal>
 #include <cstring>
 #include <sstream>
@@ -49,9 +50,15 @@ GmshSession::~GmshSession() {
 }
 
 std::string GmshSession::last_error() const {
-  std::string e;
-  gmsh::logger::getLastError(e);
-  return e;
+  std::vector<std::string> log;
+  gmsh::logger::get(log);
+  for (auto it = log.rbegin(); it != log.rend(); ++it)
+    if (it->rfind("Error: ", 0) == 0) {
+      std::string e = it->substr(7);
+      while (!e.empty() && std::isspace(static_cast<unsigned char>(e.back()))) e.pop_back();
+      return e;
+    }
+  return "";
 }
 
 std::vector<std::string> GmshSession::warnings() const {

@@ -1,7 +1,13 @@
 #pragma once
 // One gmsh API session: initialise with the command-line style arguments (-setnumber), keep gmsh
 // quiet but log its messages, finalise on destruction. gmsh is a process-wide singleton: one session
-// at a time.
+// at a time. Known gmsh 4.8 behaviour this works around:
+//  - errors are thrown as std::string; getLastError() keeps its value across sessions, so errors are
+//    taken from this session's log instead;
+//  - an error while meshing is thrown inside OpenMP regions and aborts the process: meshing runs with
+//    General.AbortOnError = 0 and the log is checked afterwards;
+//  - after a .geo syntax error the parser stays broken for the rest of the process ("line 0: syntax
+//    error" on the next file): porosph-mesh handles one model per process.
 #include <functional>
 #include <string>
 #include <utility>
@@ -18,7 +24,7 @@ class GmshSession {
   GmshSession(const GmshSession&) = delete;
   GmshSession& operator=(const GmshSession&) = delete;
 
-  // gmsh's last error message ("" if none) and the warnings it logged since the session began.
+  // gmsh's last error message in this session ("" if none) and the warnings it logged.
   std::string last_error() const;
   std::vector<std::string> warnings() const;
 };

@@ -65,8 +65,8 @@ std::string case_snippet(const MeshReport& r) {
   std::ostringstream t;
   t << "# Written by porosph-mesh from " << r.geo << ".\n"
     << "# The entries a case.toml needs for these particles: paste them into it (file paths are relative\n"
-    << "# to this directory; adjust them if the case lives elsewhere). The domain holds every particle.\n\n"
-    << "[case]\ndimension = " << r.dim << "\n\n"
+    << "# to this directory; adjust them if the case lives elsewhere). The domain holds every particle.\n"
+    << "# The case needs [case] dimension = " << r.dim << ".\n\n"
     << "[domain]\nmin = " << vec(lo, r.dim) << "\nmax = " << vec(hi, r.dim) << "\n";
   if (!periodic_axes(lat).empty()) t << "periodic = " << list(periodic_axes(lat)) << "\n";
   t << "\n[particles]\ndp = " << num(lat.dp) << "\nh_over_dp = " << num(s.h / lat.dp) << "\n\n"

@@ -63,7 +63,21 @@ Pack regular_array(const ArrayOptions& o) {
     if (o.cells[d] < 1) throw GeneratorError("the number of cells must be >= 1 along every axis");
   Pack p;
   p.dim = b.dim;
-  const double cell_h = o.cell * b.aspect_y;
+  double cell_h = o.cell * b.aspect_y;
+  double stretch = 1;
+  if (o.dp > 0) {
+    auto whole = [&](double len) { return std::abs(len / o.dp - std::round(len / o.dp)) < 1e-6 * len / o.dp; };
+    if (!whole(o.cell)) {
+      std::ostringstream s;
+      s << "the cell side " << o.cell << " is not a whole number of dp = " << o.dp << " (" << o.cell / o.dp << ")";
+      throw GeneratorError(s.str());
+    }
+    if (!whole(cell_h)) {
+      const double rounded = std::max(1.0, std::round(cell_h / o.dp)) * o.dp;
+      stretch = rounded / cell_h;
+      cell_h = rounded;
+    }
+  }
   const double cell_measure = o.cell * cell_h * (b.dim == 3 ? o.cell : 1.0);
   const double per_grain = o.solid_fraction * cell_measure / static_cast<double>(b.sites.size());
   const double r = b.dim == 2 ? std::sqrt(per_grain / M_PI) : std::cbrt(per_grain * 3 / (4 * M_PI));
@@ -87,7 +101,7 @@ Pack regular_array(const ArrayOptions& o) {
           if (!inside) continue;
           Grain g;
           g.r = r;
-          for (int d = 0; d < b.dim; ++d) g.c[d] = ijk[d] * side[d] + site[d] * o.cell;
+          for (int d = 0; d < b.dim; ++d) g.c[d] = ijk[d] * side[d] + site[d] * o.cell * (d == 1 ? stretch : 1.0);
           p.grains.push_back(g);
         }
   std::ostringstream s;
@@ -95,6 +109,11 @@ Pack regular_array(const ArrayOptions& o) {
   for (int d = 1; d < b.dim; ++d) s << " x " << o.cells[d];
   s << " cells, grain radius " << r;
   p.description = {s.str()};
+  if (stretch != 1) {
+    std::ostringstream t;
+    t << "cell height rounded to " << cell_h / o.dp << " dp: the array is stretched along y by " << stretch;
+    p.description.push_back(t.str());
+  }
   std::string per;
   for (int d = 0; d < b.dim; ++d)
     if (p.periodic[d]) per += std::string(per.empty() ? "" : ", ") + "xyz"[d];

@@ -16,6 +16,10 @@ struct ArrayOptions {
   double cell = 1;              // side l of the cubic cell; the hexagonal cell is l x sqrt(3) l
   int cells[3] = {1, 1, 1};     // cells along x, y, z (a channel: N along x)
   bool periodic[3] = {true, true, true};
+  // > 0: the particle spacing the array is meant for. A periodic lattice must close on itself, so the
+  // box must be a whole number of dp long: the hexagonal cell's height sqrt(3) l is rounded to whole dp
+  // (stretching the array by at most dp / (2 sqrt(3) l)); other cells must already fit.
+  double dp = 0;
 };
 
 int array_dimension(ArrayLattice l);

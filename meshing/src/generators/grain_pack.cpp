@@ -224,7 +224,7 @@ Pack graded_pack(const GradedPackOptions& g) {
                        std::to_string(o.seed)};
   std::string profile = "slab porosity:";
   for (int b = 0; b < g.bins; ++b)
-    profile += " " + fmt(std::round(p.slab_porosity(g.axis, b * slab, (b + 1) * slab) * 1000) / 1000);
+    profile.append(" ").append(fmt(std::round(p.slab_porosity(g.axis, b * slab, (b + 1) * slab) * 1000) / 1000));
   p.description.push_back(profile);
   return p;
 }
