@@ -111,6 +111,7 @@ class Placement {
 
  private:
   static constexpr int kSweeps = 20000;
+  static constexpr double kTolerance = 1e-10;  // relative: overlaps and moves below it count as none
   const PlacementBox& b_;
   const std::vector<GrainRequest>& req_;
   Uniform& rng_;
@@ -216,7 +217,7 @@ class Placement {
           separation(a, b, u);
           const double need = a.r + b.r + b_.gap;
           double dist = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-          if (dist >= need) return;
+          if (dist >= need * (1 - kTolerance)) return;  // round-off would otherwise never settle
           worst_ = std::max(worst_, need - dist);
           if (dist == 0) {  // coincident centres: any direction
             u[0] = rng_(-1, 1);
@@ -232,7 +233,10 @@ class Placement {
           }
         });
       }
-      for (size_t i = 0; i < g_.size(); ++i) worst_ = std::max(worst_, constrain(i));
+      for (size_t i = 0; i < g_.size(); ++i) {
+        const double moved = constrain(i);
+        if (moved > kTolerance * g_[i].r) worst_ = std::max(worst_, moved);
+      }
       if (worst_ == 0) return true;
     }
     return false;
