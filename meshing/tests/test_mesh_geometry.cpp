@@ -185,6 +185,8 @@ Physical Curve("grain") = {5, 6};
     const double dx = p.x[i][0] - 5e-4, dy = p.x[i][1] - 5e-4;
     worst = std::max(worst, std::acos(std::min(1.0, (dx * p.normal[i][0] + dy * p.normal[i][1]) / std::hypot(dx, dy))));
   }
+  std::printf("  built-in kernel disc: largest normal angle error %.2e degrees, %zu normals from the mesh\n",
+              worst * 180 / M_PI, r.sample.mesh_normals);
   EXPECT_LT(worst * 180 / M_PI, 5.0);
   EXPECT_LT(relative_error(r.sample.porosity_sampled, 1 - M_PI * 0.0625), 0.01);
 }

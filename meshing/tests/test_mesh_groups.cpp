@@ -178,6 +178,7 @@ Physical Surface("grain") = Surface In BoundingBox{1.5e-4 - e, 1.5e-4 - e, 1.5e-
       worst = std::max(worst, std::acos(std::min(
                                   1.0, (d[0] * p.normal[i][0] + d[1] * p.normal[i][1] + d[2] * p.normal[i][2]) / rr)));
   }
+  std::printf("  sphere in a walled box: largest normal angle error %.2e degrees\n", worst * 180 / M_PI);
   EXPECT_EQ(fluid_in, 0u);
   EXPECT_LT(worst * 180 / M_PI, 5.0);
   std::map<std::string, size_t> groups;
