@@ -4,6 +4,7 @@ project(PoroSPH VERSION 0.1.0 DESCRIPTION "Pore-scale multiphase flow and transp
 option(POROSPH_ENABLE_CUDA "Build the CUDA backend when nvcc is found" ON)
 option(POROSPH_BUILD_TESTS "Build the test suite" ON)
 option(POROSPH_BUILD_BENCH "Build the benchmarks" ON)
+option(POROSPH_ENABLE_GMSH "Build porosph-mesh when gmsh's C++ API is found" ON)
 set(POROSPH_CUDA_ARCHITECTURES "90" CACHE STRING "GPU architectures for the CUDA backend (90: H100/H200)")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -1,5 +1,10 @@
 # meshing: .geo porous rocks -> SPH particle files (gmsh C++ API), and the porous-rock generators.
 # Built only where gmsh's C++ API is installed (Debian: libgmsh-dev); the rest of PoroSPH builds without.
+if(NOT POROSPH_ENABLE_GMSH)
+  message(STATUS "PoroSPH: POROSPH_ENABLE_GMSH is off: porosph-mesh is not built")
+  set(POROSPH_HAVE_GMSH OFF PARENT_SCOPE)
+  return()
+endif()
 find_path(GMSH_INCLUDE_DIR gmsh.h)
 find_library(GMSH_LIBRARY NAMES gmsh)
 if(NOT GMSH_INCLUDE_DIR OR NOT GMSH_LIBRARY)

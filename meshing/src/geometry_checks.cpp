@@ -125,7 +125,10 @@ void narrow_throats(const MeshedModel& m, const ParticleSample& s, const std::st
   auto first_in = [&](int64_t k) {
     return std::lower_bound(nodes.begin(), nodes.end(), k, [](const Node& a, int64_t v) { return a.cell < v; });
   };
-  std::map<int64_t, std::pair<double, std::array<double, 3>>> throats;  // by cell of the midpoint
+  // Narrowest gap per cell of the midpoint: fluid throats (normals facing each other) and solids thinner
+  // than the support (normals back to back: fluid on both sides would interact through the solid).
+  using Places = std::map<int64_t, std::pair<double, std::array<double, 3>>>;
+  Places throats, thin;
   const double cosine = 0.8;
   for (const Node& a : nodes) {
     const double* xa = m.node(a.id);
@@ -150,25 +153,40 @@ void narrow_throats(const MeshedModel& m, const ParticleSample& s, const std::st
               if (period[d] > 0) u[d] -= period[d] * std::round(u[d] / period[d]);
             const double gap = geom::norm(u);
             if (!(gap > 0) || gap >= support) continue;
-            if (geom::dot(a.n, u) < cosine * gap || -geom::dot(it->n, u) < cosine * gap) continue;
+            const double ca = geom::dot(a.n, u) / gap, cb = -geom::dot(it->n, u) / gap;
+            Places* places = ca >= cosine && cb >= cosine ? &throats : ca <= -cosine && cb <= -cosine ? &thin : nullptr;
+            if (!places) continue;
             double mid[3];
             for (int d = 0; d < 3; ++d) mid[d] = xa[d] + 0.5 * u[d];
             int64_t mc[3];
             cell_of(mid, mc);
-            auto& t = throats.try_emplace(key(mc), gap * 2, std::array<double, 3>{}).first->second;
+            auto& t = places->try_emplace(key(mc), gap * 2, std::array<double, 3>{}).first->second;
             if (gap < t.first) t = {gap, {mid[0], mid[1], mid[2]}};
           }
         }
   }
-  std::vector<std::pair<double, std::array<double, 3>>> list;
-  for (auto& [k, t] : throats) list.push_back(t);
-  std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-  for (size_t i = 0; i < list.size() && i < kMaxListed; ++i)
-    out.push_back(file + ": pore throat " + in_dp(list[i].first, dp) + " wide near " +
-                  where(list[i].second.data(), m.dim) +
-                  ": narrower than the kernel support 2h = " + in_dp(support, dp));
-  if (list.size() > kMaxListed)
-    out.push_back(file + ": " + std::to_string(list.size() - kMaxListed) + " more throats narrower than 2h");
+  auto report = [&](const Places& places, const std::string& what, const std::string& consequence) {
+    std::vector<std::pair<double, std::array<double, 3>>> list;
+    for (auto& [k, t] : places) list.push_back(t);
+    std::sort(list.begin(), list.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // One warning per place: narrowest first, dropping any within 2h of one already kept.
+    std::vector<std::pair<double, std::array<double, 3>>> kept;
+    for (const auto& c : list) {
+      bool near = false;
+      for (const auto& k : kept) near = near || geom::dist2(c.second.data(), k.second.data()) < support * support;
+      if (!near) kept.push_back(c);
+    }
+    list = std::move(kept);
+    for (size_t i = 0; i < list.size() && i < kMaxListed; ++i)
+      out.push_back(file + ": " + what + " " + in_dp(list[i].first, dp) + " wide near " +
+                    where(list[i].second.data(), m.dim) +
+                    ": narrower than the kernel support 2h = " + in_dp(support, dp) + consequence);
+    if (list.size() > kMaxListed)
+      out.push_back(file + ": " + std::to_string(list.size() - kMaxListed) + " more places with a " + what +
+                    " narrower than 2h");
+  };
+  report(throats, "pore throat", "");
+  report(thin, "solid", " (fluid on both sides interacts through it)");
 }
 
 }  // namespace

@@ -132,6 +132,8 @@ Physical Surface("fluid") = {f()};
   EXPECT_TRUE(has(r.warnings, "smaller than dp", "(0.0002, 0.0002)")) << "the tiny grain, by its place";
   EXPECT_TRUE(has(r.warnings, "pore throat 2.0", "(0.0005, 0.0007)")) << "the throat between the grains";
   EXPECT_TRUE(has(r.warnings, "narrower than the kernel support 2h = 4.00 dp", "rock.geo"));
+  EXPECT_TRUE(has(r.warnings, "solid 0.", "fluid on both sides")) << "the tiny grain is thin too";
+  EXPECT_EQ(r.warnings.size(), 3u) << "one warning per place";
 }
 
 TEST(MeshGeoGroups, SetNumberReachesTheGeoParameters) {
