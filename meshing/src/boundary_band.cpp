@@ -14,14 +14,8 @@ BoundaryBand scan_boundary_band(const MeshedModel& m, const Lattice& lat, double
   for (size_t f = 0; f < m.facet_count(); ++f) {
     if (m.entities[m.facet_entity[f]].role == BoundaryRole::periodic) continue;
     const double* v[3];
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int k = 0; k < nv; ++k) {
-      v[k] = m.node(m.facets[f * nv + k]);
-      for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], v[k][d]);
-        hi[d] = std::max(hi[d], v[k][d]);
-      }
-    }
+    double lo[3], hi[3];
+    m.corners(&m.facets[f * nv], nv, v, lo, hi);
     int64_t i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
     for (int d = 0; d < m.dim; ++d) lat.range(lo[d] - radius, hi[d] + radius, d, i0[d], i1[d]);
     int64_t u[3];

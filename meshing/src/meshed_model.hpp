@@ -54,6 +54,20 @@ struct MeshedModel {
 
   size_t facet_count() const { return facet_entity.size(); }
   const double* node(int32_t i) const { return &nodes[3 * static_cast<size_t>(i)]; }
+  // The coordinates of n nodes (ids) into v, and their bounding box.
+  void corners(const int32_t* ids, int n, const double* v[], double lo[3], double hi[3]) const {
+    for (int d = 0; d < 3; ++d) {
+      lo[d] = 1e300;
+      hi[d] = -1e300;
+    }
+    for (int k = 0; k < n; ++k) {
+      v[k] = node(ids[k]);
+      for (int d = 0; d < 3; ++d) {
+        lo[d] = v[k][d] < lo[d] ? v[k][d] : lo[d];
+        hi[d] = v[k][d] > hi[d] ? v[k][d] : hi[d];
+      }
+    }
+  }
 };
 
 }  // namespace porosph::meshing

@@ -12,14 +12,8 @@ std::vector<uint8_t> rasterize_fluid(const MeshedModel& m, const Lattice& lat) {
   const size_t count = m.simplices.size() / static_cast<size_t>(nv);
   for (size_t s = 0; s < count; ++s) {
     const double* v[4];
-    double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
-    for (int k = 0; k < nv; ++k) {
-      v[k] = m.node(m.simplices[s * nv + k]);
-      for (int d = 0; d < 3; ++d) {
-        lo[d] = std::min(lo[d], v[k][d]);
-        hi[d] = std::max(hi[d], v[k][d]);
-      }
-    }
+    double lo[3], hi[3];
+    m.corners(&m.simplices[s * nv], nv, v, lo, hi);
     int64_t i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
     for (int d = 0; d < m.dim; ++d) {
       lat.range(lo[d], hi[d], d, i0[d], i1[d]);
