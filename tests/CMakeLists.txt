@@ -1,8 +1,9 @@
 # Test suite: GoogleTest executables registered with ctest under labels
-#   unit        fast checks of single pieces
+#   unit        fast checks of single pieces (foamTools' C++ included)
 #   validation  physics against analytic solutions at test resolution (CPU backend)
 #   gpu         the same validation on the CUDA backend (needs a GPU; excluded in CI)
 #   endtoend    the porosph executable and its outputs read by meshio and VTK
+#   foam        foamTools against OpenFOAM's own tools (Debian's openfoam package, see tests/foam/)
 find_package(GTest QUIET)
 if(NOT GTest_FOUND)
   # The GPU machine has no Debian googletest package: use a source tree carried along.
@@ -30,6 +31,16 @@ add_executable(unit_tests
 target_link_libraries(unit_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS unit)
+
+# foamTools' C++ (sphToFoam's pieces), without OpenFOAM: meshes are written by the tests themselves.
+add_executable(foam_unit_tests
+  support/block_poly_mesh.cpp
+  unit/test_foam_mesh.cpp
+  unit/test_foam_shepard.cpp
+  unit/test_sph_to_foam.cpp)
+target_link_libraries(foam_unit_tests PRIVATE porosph_test_support porosph_foam porosph_warnings)
+add_test(NAME foam_unit COMMAND foam_unit_tests)
+set_tests_properties(foam_unit PROPERTIES LABELS unit)
 
 add_executable(validation_tests
   validation/test_rest_box.cpp
