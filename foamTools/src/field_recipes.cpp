@@ -32,6 +32,10 @@ std::string available(const VtuData& d) {
 }
 }  // namespace
 
+bool is_reserved_name(const std::string& name) {
+  return name == "C" || name == "Cx" || name == "Cy" || name == "Cz" || name == "V";
+}
+
 bool is_solver_array(const std::string& name) {
   static const std::set<std::string> known{"velocity", "density", "pressure", "mass", "phase", "kind", "group", "id"};
   return known.count(name) > 0;
@@ -123,8 +127,19 @@ std::vector<FieldRecipe> resolve_fields(const std::vector<std::string>& requeste
       r.dimensions = kNone;
       r.note = "SPH support sum_j V_j W_j at the cell centre (1 inside the fluid)";
       add(r);
+    } else if (item == "sphCellCentres") {
+      r.name = item;
+      r.source = FieldRecipe::Source::centres;
+      r.components = 3;
+      r.dimensions = "[0 1 0 0 0 0 0]";
+      r.note = "cell centres computed by sphToFoam (OpenFOAM's face/cell decomposition) [m]";
+      add(r);
     } else {
       // A species: its array under C.<name>, C_<name> or <name>.
+      if (is_reserved_name(item)) {
+        r.name = item;
+        add(r);  // refused, with the reason
+      }
       std::string array;
       for (const std::string& cand : {"C." + item, "C_" + item, item})
         if (data.find(cand)) {
@@ -132,7 +147,8 @@ std::vector<FieldRecipe> resolve_fields(const std::vector<std::string>& requeste
           break;
         }
       if (array.empty())
-        throw InputError("field " + item + ": not U, p, rho, alpha[.<phase>], sphSupport, and no point array '" + item +
+        throw InputError("field " + item +
+                         ": not U, p, rho, alpha[.<phase>], sphSupport, sphCellCentres, and no point array '" + item +
                          "' (arrays in the file: " + available(data) + ")");
       r.name = species_of(item);
       r.array = array;

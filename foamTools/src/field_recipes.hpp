@@ -6,9 +6,11 @@
 //   rho          <- density                          [kg/m^3]
 //   alpha.<name> <- 1 where phase == k, else 0       (one per phase; "alpha" asks for all)
 //   sphSupport   <- sum_j V_j W_j at the cell centre (diagnostic: ~1 inside the fluid)
+//   sphCellCentres <- the cell centres interpolated to (diagnostic: compare with writeCellCentres' C)
 //   <name>       <- a species: point array "C.<name>", "C_<name>" or "<name>" [kg/m^3]
 //   NAME=ARRAY   <- any point array under a name of one's choice (dimensionless)
-// The name C is refused: OpenFOAM's writeCellCentres writes its cell centres under that name.
+// The names C, Cx, Cy, Cz and V are refused: OpenFOAM's writeCellCentres and writeCellVolumes write
+// the cell centres and volumes under them, into the same time directories.
 #include <string>
 #include <vector>
 
@@ -17,7 +19,7 @@
 namespace porosph::foam {
 
 struct FieldRecipe {
-  enum class Source { velocity, pressure, density, phase_fraction, support, array };
+  enum class Source { velocity, pressure, density, phase_fraction, support, centres, array };
   std::string name;
   Source source = Source::array;
   int phase = -1;     // phase_fraction
@@ -25,6 +27,8 @@ struct FieldRecipe {
   int components = 1;
   std::string dimensions, note;
 };
+
+bool is_reserved_name(const std::string& name);
 
 // Arrays every PoroSPH output has; anything else in a file is taken for a species concentration.
 bool is_solver_array(const std::string& name);

@@ -24,8 +24,10 @@ void print_report(const porosph::foam::ConvertReport& r) {
   std::printf("  %zu cells from %zu particles, %dD, h = %g (dp = %g), periodic: %s\n", r.cells, r.particles, r.dim, r.h,
               r.dp, periodic.empty() ? "none" : periodic.c_str());
   std::printf("  fields: %s; p is %s\n", join(r.fields).c_str(), r.pressure.c_str());
-  std::printf("  support sum V W: min %.3g, mean %.3g; %zu cells below the threshold took the fallback value\n",
-              r.min_support, r.mean_support, r.fallback_cells);
+  std::printf(
+      "  fluid support sum V W: min %.3g, mean %.3g; cells below the threshold, given the fallback value: %zu "
+      "(%zu for U, p, rho)\n",
+      r.min_support, r.mean_support, r.fallback_cells, r.fallback_cells_flow);
   for (const auto& w : r.warnings) std::fprintf(stderr, "sphToFoam: warning: %s\n", w.c_str());
 }
 
@@ -44,9 +46,10 @@ int main(int argc, char** argv) {
   app.add_option("CASE", o.foam_case, "OpenFOAM case directory (constant/polyMesh in ASCII)")->required();
   auto* t = app.add_option("--time", time, "SPH output time to convert (default: the latest in series.pvd)");
   app.add_option("--output", o.output, "time directory to write (default: the time, as OpenFOAM names it)");
-  app.add_option("--fields", fields,
-                 "comma-separated: U, p, rho, alpha, alpha.<phase>, sphSupport, a species name, NAME=ARRAY "
-                 "(default: U,p,rho,alpha and every species array)");
+  app.add_option(
+      "--fields", fields,
+      "comma-separated: U, p, rho, alpha, alpha.<phase>, sphSupport, sphCellCentres, a species name, NAME=ARRAY "
+      "(default: U,p,rho,alpha and every species array)");
   app.add_option("--sph-case", sph_case,
                  "the SPH case (directory or case.toml): dimension, dp, h, periodicity, phases");
   app.add_option("--sph-set", o.sph_set, "a --set override that SPH run used (repeatable)")
@@ -72,7 +75,9 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--fallback", o.fallback, "value of cells with too little support: nearest (particle) or zero")
       ->check(CLI::IsMember({"nearest", "zero"}));
-  app.add_flag("--include-walls", o.include_walls, "interpolate from wall particles too (default: fluid only)");
+  bool fluid_only = false;
+  app.add_flag("--fluid-only", fluid_only,
+               "interpolate U, p, rho from fluid particles only (default: walls too; alpha and species always fluid)");
   app.add_flag("--overwrite", o.overwrite, "replace an existing time directory");
   try {
     app.parse(argc, argv);
@@ -81,6 +86,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? exit_code::ok : exit_code::usage;
   }
   if (t->count()) o.time = time;
+  o.include_walls = !fluid_only;
   if (!sph_case.empty()) o.sph_case = sph_case;
   auto split = [](const std::string& s) {
     std::vector<std::string> out;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "case/case_config.hpp"
 #include "field_recipes.hpp"
@@ -34,6 +35,52 @@ double spacing_from_volumes(const std::vector<double>& volumes, int dim) {
   return s[s.size() / 2];
 }
 
+// The particles one interpolation uses, with their positions and volumes.
+struct Cloud {
+  std::vector<size_t> index;  // into the VTU
+  std::vector<Vec3> points;
+  std::vector<double> volumes;
+};
+
+Cloud select(const VtuData& d, const std::vector<double>& kind, const std::vector<double>& volume, bool walls) {
+  Cloud c;
+  for (size_t j = 0; j < d.size(); ++j)
+    if (kind[j] == 0 || walls) {
+      c.index.push_back(j);
+      c.points.push_back({d.points[3 * j], d.points[3 * j + 1], d.points[3 * j + 2]});
+      c.volumes.push_back(volume[j]);
+    }
+  return c;
+}
+
+// Per-particle values of one field, in the order of the cloud.
+std::vector<double> particle_values(const FieldRecipe& r, const VtuData& d, const Cloud& c,
+                                    const std::vector<double>& phase, double pressure_scale) {
+  std::vector<double> src;
+  if (r.source == FieldRecipe::Source::velocity) src = d.find("velocity")->as_double();
+  if (r.source == FieldRecipe::Source::pressure) src = d.find("pressure")->as_double();
+  if (r.source == FieldRecipe::Source::density) src = d.find("density")->as_double();
+  if (r.source == FieldRecipe::Source::array) src = d.find(r.array)->as_double();
+  std::vector<double> out(c.index.size() * r.components);
+  for (size_t q = 0; q < c.index.size(); ++q)
+    for (int k = 0; k < r.components; ++k) {
+      const size_t j = c.index[q];
+      double v = r.source == FieldRecipe::Source::phase_fraction ? (static_cast<int>(phase[j]) == r.phase ? 1.0 : 0.0)
+                                                                 : src[j * r.components + k];
+      if (r.source == FieldRecipe::Source::pressure) v *= pressure_scale;
+      out[q * r.components + k] = v;
+    }
+  return out;
+}
+
+int dimension_of(const ConvertOptions& o, const std::optional<CaseConfig>& cfg, const VtuData& d) {
+  if (o.dimension != 0) return o.dimension;
+  if (cfg) return cfg->physics.dim;
+  for (size_t j = 0; j < d.size(); ++j)
+    if (d.points[3 * j + 2] != d.points[2]) return 3;
+  return 2;  // every particle in one plane z = const
+}
+
 }  // namespace
 
 ConvertReport sph_to_foam(const ConvertOptions& o) {
@@ -54,35 +101,25 @@ ConvertReport sph_to_foam(const ConvertOptions& o) {
   const SphFrame frame = load_sph_frame(o.sph, o.time);
   const VtuData& d = frame.data;
   if (d.size() == 0) throw InputError(frame.file.string() + ": no particles");
-
   std::optional<CaseConfig> cfg;
   if (o.sph_case) cfg = read_case(*o.sph_case, o.sph_set);
-
-  // Dimension: the case's, or 2 when every particle lies in one plane z = const.
-  rep.dim = o.dimension;
-  if (rep.dim == 0 && cfg) rep.dim = cfg->physics.dim;
-  if (rep.dim == 0) {
-    rep.dim = 2;
-    for (size_t j = 0; j < d.size(); ++j)
-      if (d.points[3 * j + 2] != d.points[2]) rep.dim = 3;
-  }
+  rep.dim = dimension_of(o, cfg, d);
 
   const std::vector<double> kind = column(d, "kind", 0), phase = column(d, "phase", 0);
   const std::vector<double> mass = column(d, "mass", 0), rho = column(d, "density", 0);
-  std::vector<size_t> use;
-  for (size_t j = 0; j < d.size(); ++j)
-    if (o.include_walls || kind[j] == 0) use.push_back(j);
-  if (use.empty()) throw InputError(frame.file.string() + ": no fluid particles (kind 0)");
-
-  std::vector<double> volume(use.size(), 0.0);
   const bool have_volumes = d.find("mass") && d.find("density");
+  std::vector<double> volume(d.size(), 0.0);
   if (have_volumes)
-    for (size_t q = 0; q < use.size(); ++q) volume[q] = rho[use[q]] > 0 ? mass[use[q]] / rho[use[q]] : 0.0;
+    for (size_t j = 0; j < d.size(); ++j) volume[j] = rho[j] > 0 ? mass[j] / rho[j] : 0.0;
 
-  // Smoothing length: given, or h_over_dp times the spacing (given, the case's, or from the volumes).
+  // Smoothing length: given, or h_over_dp times the spacing (given, the case's, or the fluid volumes').
+  std::vector<double> fluid_volumes;
+  for (size_t j = 0; j < d.size(); ++j)
+    if (kind[j] == 0) fluid_volumes.push_back(volume[j]);
+  if (fluid_volumes.empty()) throw InputError(frame.file.string() + ": no fluid particles (kind 0)");
   rep.dp = o.dp;
   if (rep.dp == 0 && cfg) rep.dp = cfg->physics.dp;
-  const double dp_volumes = have_volumes ? spacing_from_volumes(volume, rep.dim) : 0;
+  const double dp_volumes = have_volumes ? spacing_from_volumes(fluid_volumes, rep.dim) : 0;
   if (rep.dp == 0) rep.dp = dp_volumes;
   if (rep.dp > 0 && dp_volumes > 0 && std::fabs(dp_volumes / rep.dp - 1) > 0.05)
     rep.warnings.push_back("the particles' volumes give dp = " + format_number(dp_volumes) + ", not " +
@@ -93,8 +130,7 @@ ConvertReport sph_to_foam(const ConvertOptions& o) {
   rep.h = o.h > 0 ? o.h : h_over_dp * rep.dp;
   if (!(rep.h > 0))
     throw InputError(frame.file.string() + ": no mass/density arrays to infer the spacing from: give --h or --dp");
-  if (!have_volumes)
-    for (double& v : volume) v = std::pow(rep.dp > 0 ? rep.dp : rep.h / h_over_dp, rep.dim);
+  if (!have_volumes) std::fill(volume.begin(), volume.end(), std::pow(rep.h / h_over_dp, rep.dim));
 
   ShepardSettings s;
   s.dim = rep.dim;
@@ -108,54 +144,49 @@ ConvertReport sph_to_foam(const ConvertOptions& o) {
       s.box_max[k] = cfg->physics.domain_max[k];
       rep.periodic[k] = s.periodic[k];
     }
-  std::vector<Vec3> pts(use.size());
-  for (size_t q = 0; q < use.size(); ++q)
-    pts[q] = {d.points[3 * use[q]], d.points[3 * use[q] + 1], d.points[3 * use[q] + 2]};
-  const ShepardInterpolator interp(pts, volume, geom.cell_centres, s);
+  // Phase fractions and species come from the fluid alone; U, p and rho also from the walls (their
+  // velocity is the wall's, their pressure the one extrapolated to them), which keeps the no-slip
+  // value in the sums next to a wall instead of a one-sided fluid average.
+  const Cloud fluid = select(d, kind, volume, false);
+  const ShepardInterpolator fluid_interp(fluid.points, fluid.volumes, geom.cell_centres, s);
+  const bool any_wall = fluid.index.size() < d.size();
+  const Cloud flow = o.include_walls && any_wall ? select(d, kind, volume, true) : Cloud{};
+  std::unique_ptr<ShepardInterpolator> flow_interp;
+  if (!flow.index.empty())
+    flow_interp = std::make_unique<ShepardInterpolator>(flow.points, flow.volumes, geom.cell_centres, s);
 
-  // Phase names and the reference density of the kinematic pressure.
   std::vector<std::string> phases = o.phase_names;
   if (phases.empty() && cfg)
     for (const auto& ph : cfg->physics.phases) phases.push_back(ph.name);
   int max_phase = 0;
-  for (const size_t j : use) max_phase = std::max(max_phase, static_cast<int>(phase[j]));
+  for (const size_t j : fluid.index) max_phase = std::max(max_phase, static_cast<int>(phase[j]));
   for (int k = static_cast<int>(phases.size()); k <= max_phase; ++k) phases.push_back("phase" + std::to_string(k));
   rep.rho_ref = o.rho_ref;
   if (rep.rho_ref == 0 && cfg && !cfg->physics.phases.empty()) rep.rho_ref = cfg->physics.phases[0].rho0;
   if (rep.rho_ref == 0) {
     double sum = 0;
-    for (const size_t j : use) sum += rho[j];
-    rep.rho_ref = sum / static_cast<double>(use.size());
+    for (const size_t j : fluid.index) sum += rho[j];
+    rep.rho_ref = sum / static_cast<double>(fluid.index.size());
   }
   const bool kinematic = o.pressure == "kinematic";
   rep.pressure = kinematic ? "kinematic p/rho_ref [m^2/s^2], rho_ref = " + format_number(rep.rho_ref) + " kg/m^3"
                            : "dynamic p [Pa]";
 
-  const auto recipes = resolve_fields(o.fields, d, phases, kinematic, rep.warnings);
   std::vector<CellField> fields;
-  for (const FieldRecipe& r : recipes) {
+  for (const FieldRecipe& r : resolve_fields(o.fields, d, phases, kinematic, rep.warnings)) {
     CellField f{r.name, r.components, r.dimensions, r.note, {}};
+    const bool flow_field = r.source == FieldRecipe::Source::velocity || r.source == FieldRecipe::Source::pressure ||
+                            r.source == FieldRecipe::Source::density;
+    const bool from_flow = flow_field && flow_interp;
     if (r.source == FieldRecipe::Source::support) {
-      f.values = interp.support();
+      f.values = fluid_interp.support();
+    } else if (r.source == FieldRecipe::Source::centres) {
+      for (const Vec3& c : geom.cell_centres) f.values.insert(f.values.end(), c.begin(), c.end());
     } else {
-      std::vector<double> per(use.size() * r.components);
-      const std::vector<double> src = r.source == FieldRecipe::Source::velocity   ? d.find("velocity")->as_double()
-                                      : r.source == FieldRecipe::Source::pressure ? d.find("pressure")->as_double()
-                                      : r.source == FieldRecipe::Source::density  ? d.find("density")->as_double()
-                                      : r.source == FieldRecipe::Source::array    ? d.find(r.array)->as_double()
-                                                                                  : std::vector<double>();
-      for (size_t q = 0; q < use.size(); ++q)
-        for (int c = 0; c < r.components; ++c) {
-          const size_t j = use[q];
-          double v = 0;
-          if (r.source == FieldRecipe::Source::phase_fraction)
-            v = static_cast<int>(phase[j]) == r.phase ? 1.0 : 0.0;
-          else
-            v = src[j * r.components + c];
-          if (r.source == FieldRecipe::Source::pressure && kinematic) v /= rep.rho_ref;
-          per[q * r.components + c] = v;
-        }
-      f.values = interp.apply(per, r.components);
+      const Cloud& c = from_flow ? flow : fluid;
+      const auto values = particle_values(r, d, c, phase, kinematic ? 1.0 / rep.rho_ref : 1.0);
+      f.values = from_flow ? flow_interp->apply(values, r.components) : fluid_interp.apply(values, r.components);
+      f.note += from_flow ? "; from fluid and wall particles" : "; from fluid particles";
     }
     fields.push_back(std::move(f));
     rep.fields.push_back(r.name);
@@ -164,9 +195,11 @@ ConvertReport sph_to_foam(const ConvertOptions& o) {
   rep.sph_file = frame.file;
   rep.time = frame.time;
   rep.cells = mesh.n_cells;
-  rep.particles = use.size();
-  rep.fallback_cells = interp.fallback_count();
-  const auto& sup = interp.support();
+  rep.particles = fluid.index.size();
+  rep.wall_particles = flow_interp ? flow.index.size() - fluid.index.size() : 0;
+  rep.fallback_cells = fluid_interp.fallback_count();
+  rep.fallback_cells_flow = flow_interp ? flow_interp->fallback_count() : rep.fallback_cells;
+  const auto& sup = fluid_interp.support();
   rep.min_support = *std::min_element(sup.begin(), sup.end());
   double sum = 0;
   for (const double v : sup) sum += v;

@@ -29,7 +29,7 @@ struct ConvertOptions {
   double rho_ref = 0;                             // 0: the case's first rho0, else the mean fluid density
   double min_support = 0.1;
   std::string fallback = "nearest";  // nearest | zero
-  bool include_walls = false;
+  bool include_walls = true;         // U, p, rho from wall particles too (alpha and species never)
   bool overwrite = false;
 };
 
@@ -38,7 +38,8 @@ struct ConvertReport {
   double time = 0;
   int dim = 0;
   double h = 0, dp = 0, rho_ref = 0;
-  size_t cells = 0, particles = 0, fallback_cells = 0;
+  size_t cells = 0, particles = 0, wall_particles = 0;  // fluid particles; walls used for U, p, rho
+  size_t fallback_cells = 0, fallback_cells_flow = 0;   // fluid-only fields; U, p, rho
   double min_support = 0, mean_support = 0;
   bool periodic[3] = {false, false, false};
   std::vector<std::string> fields, warnings;

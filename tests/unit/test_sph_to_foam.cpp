@@ -117,7 +117,9 @@ void expect_untouched(const fs::path& foam_case, const std::vector<std::string>&
 
 TEST(SphToFoam, WritesTheFieldsOfATime) {
   Converted s;
-  const ConvertReport r = sph_to_foam(s.options());
+  ConvertOptions o = s.options();
+  o.include_walls = false;  // the analytic check below is of the fluid particles' field
+  const ConvertReport r = sph_to_foam(o);
   EXPECT_EQ(r.directory, s.foam_case / "0.25");
   EXPECT_EQ(r.dim, 2);
   EXPECT_DOUBLE_EQ(r.dp, kDp);
@@ -126,10 +128,10 @@ TEST(SphToFoam, WritesTheFieldsOfATime) {
   EXPECT_EQ(r.fallback_cells, 0u);
   EXPECT_EQ(r.fields, (std::vector<std::string>{"U", "p", "rho", "alpha.phase0", "alpha.phase1", "tracer"}));
   ASSERT_EQ(r.warnings.size(), 1u);  // the array named C
-  EXPECT_NE(r.warnings[0].find("'C' skipped"), std::string::npos);
+  EXPECT_NE(r.warnings[0].find("'C' skipped"), std::string::npos) << r.warnings[0];
 
-  // U = 0.1 + 2 y is linear: exact up to the cut kernel next to the walls (fluid particles only),
-  // where the bound is 2h |du/dy| (a convex combination of values within 2h).
+  // U = 0.1 + 2 y is linear: exact up to the cut kernel next to the walls, where the bound is
+  // 2h |du/dy| (a convex combination of values within 2h).
   const auto U = read_vectors(r.directory / "U");
   ASSERT_EQ(U.size(), 200u);
   for (size_t c = 0; c < U.size(); ++c) {
@@ -155,6 +157,22 @@ TEST(SphToFoam, WritesTheFieldsOfATime) {
   EXPECT_NE(t.find("value           0.25;"), std::string::npos) << t;
   EXPECT_NE(t.find("name            \"0.25\";"), std::string::npos) << t;
   expect_untouched(s.foam_case, {"0.25"});
+}
+
+TEST(SphToFoam, WallParticlesEnterTheFlowFieldsOnly) {
+  Converted s;
+  const ConvertReport with = sph_to_foam(s.options());  // the default: U, p, rho from walls too
+  EXPECT_EQ(with.wall_particles, 800u);
+  ConvertOptions o = s.options();
+  o.include_walls = false;
+  o.output = "fluid";
+  sph_to_foam(o);
+  const auto u_walls = read_vectors(with.directory / "U"), u_fluid = read_vectors(s.foam_case / "fluid" / "U");
+  // the cell next to the ymin wall sees the walls' u = 0 and so a smaller velocity; a central one does not
+  EXPECT_LT(u_walls[10][0], u_fluid[10][0] - 1e-4);
+  EXPECT_NEAR(u_walls[20 * 5 + 10][0], u_fluid[20 * 5 + 10][0], 1e-12);
+  // phase fractions ignore the walls in both
+  EXPECT_EQ(read_scalars(with.directory / "alpha.phase0"), read_scalars(s.foam_case / "fluid" / "alpha.phase0"));
 }
 
 TEST(SphToFoam, OptionsChooseFieldsNamesAndUnits) {
