@@ -57,3 +57,13 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_F
 add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
                                        ${POROSPH_SYSTEM_PYTHON})
 set_tests_properties(cli outputs_readable PROPERTIES LABELS endtoend)
+
+# foamTools against OpenFOAM's own tools (Debian's openfoam and gmsh; a test exits 77, reported as
+# skipped, where they are not installed).
+add_test(NAME foam_geo_to_foam COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/geo_to_foam.py)
+add_test(NAME foam_sph_to_foam COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/sph_to_foam_openfoam.py
+                                       $<TARGET_FILE:sphToFoam>)
+add_test(NAME foam_permeability COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/permeability.py
+                                        $<TARGET_FILE:porosph> $<TARGET_FILE:sphToFoam>)
+set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability PROPERTIES LABELS foam SKIP_RETURN_CODE 77
+                                                                                   TIMEOUT 600)
