@@ -163,43 +163,11 @@ void FoamReader::skip_value() {
 }
 
 std::vector<int64_t> FoamReader::label_list() {
-  const size_t n = list_size();
-  if (peek_char() == '{') {
-    expect('{');
-    const int64_t v = label();
-    expect('}');
-    return std::vector<int64_t>(n, v);
-  }
-  std::vector<int64_t> out;
-  out.reserve(n);
-  expect('(');
-  for (size_t i = 0; i < n; ++i) {
-    if (peek_char() == ')') fail("list has " + std::to_string(i) + " entries, its size says " + std::to_string(n));
-    out.push_back(label());
-  }
-  if (peek_char() != ')') fail("list has more entries than its size " + std::to_string(n));
-  expect(')');
-  return out;
+  return list_of<int64_t>([this] { return label(); });
 }
 
 std::vector<Vec3> FoamReader::vector_list() {
-  const size_t n = list_size();
-  if (peek_char() == '{') {
-    expect('{');
-    const Vec3 v = vector();
-    expect('}');
-    return std::vector<Vec3>(n, v);
-  }
-  std::vector<Vec3> out;
-  out.reserve(n);
-  expect('(');
-  for (size_t i = 0; i < n; ++i) {
-    if (peek_char() == ')') fail("list has " + std::to_string(i) + " entries, its size says " + std::to_string(n));
-    out.push_back(vector());
-  }
-  if (peek_char() != ')') fail("list has more entries than its size " + std::to_string(n));
-  expect(')');
-  return out;
+  return list_of<Vec3>([this] { return vector(); });
 }
 
 }  // namespace porosph::foam

@@ -33,6 +33,28 @@ class FoamReader {
   std::vector<int64_t> label_list();
   std::vector<Vec3> vector_list();
 
+  // "N ( e0 e1 ... )" or "N{e}" with the entries read by read_one.
+  template <class T, class F>
+  std::vector<T> list_of(F read_one) {
+    const size_t n = list_size();
+    if (peek_char() == '{') {
+      expect('{');
+      const T v = read_one();
+      expect('}');
+      return std::vector<T>(n, v);
+    }
+    std::vector<T> out;
+    out.reserve(n);
+    expect('(');
+    for (size_t i = 0; i < n; ++i) {
+      if (peek_char() == ')') fail("list has " + std::to_string(i) + " entries, its size says " + std::to_string(n));
+      out.push_back(read_one());
+    }
+    if (peek_char() != ')') fail("list has more entries than its size " + std::to_string(n));
+    expect(')');
+    return out;
+  }
+
   [[noreturn]] void fail(const std::string& why) const;
   const std::string& file() const { return file_; }
 

@@ -3,6 +3,7 @@
 import os
 import shutil
 import sys
+import tempfile
 
 here = os.path.dirname(os.path.abspath(__file__))
 root = os.path.abspath(os.path.join(here, "..", ".."))
@@ -30,3 +31,14 @@ def finish(message):
     if failures:
         raise SystemExit(f"{len(failures)} check(s) failed")
     print(message)
+
+
+def run(prefix, body, message):
+    """body(tmp) in a fresh directory (kept when POROSPH_KEEP_TEST_DIRS is set), then the verdict."""
+    tmp = tempfile.mkdtemp(prefix=prefix)
+    try:
+        body(tmp)
+    finally:
+        if not os.environ.get("POROSPH_KEEP_TEST_DIRS"):
+            shutil.rmtree(tmp, ignore_errors=True)
+    finish(message)

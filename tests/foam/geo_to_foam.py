@@ -2,13 +2,11 @@
 set (walls -> wall, front/back -> empty, periodic pairs -> cyclic) and checkMesh passing; a 3D .geo is
 meshed as it is; rocks that cannot give what is asked for are refused with a message that says why."""
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from foam_test import check, finish, require_tools, root, tools  # noqa: E402
+from foam_test import check, require_tools, run, root, tools  # noqa: E402
 from foamtools import foam  # noqa: E402
 
 GEO = os.path.join(root, "tutorials", "foam-crosscheck", "disc_cell.geo")
@@ -24,8 +22,7 @@ def types(case):
 
 def main():
     require_tools("gmsh", "gmshToFoam", "createPatch", "checkMesh")
-    tmp = tempfile.mkdtemp(prefix="geoToFoam-test-")
-    try:
+    def checks(tmp):
         case = os.path.join(tmp, "cell")
         r = geo_to_foam(GEO, case, "--periodic", "x,y", "--setnumber", "n", "12")
         check(r.returncode == 0 and "checkMesh OK" in r.stdout, f"disc cell, periodic x,y: {r.stdout.strip() or r.stderr}")
@@ -74,10 +71,8 @@ Physical Surface("sides") = {1, 2, 3, 4, 5, 6};
         b = types(os.path.join(tmp, "box")) if r.returncode == 0 else {}
         check(r.returncode == 0 and b.get("grain", {}).get("type") == "wall" and b.get("sides", {}).get("type") == "patch",
               f"3D rock: tetrahedra, grain -> wall ({r.stdout.strip() or r.stderr.strip()})")
-    finally:
-        if not os.environ.get("POROSPH_KEEP_TEST_DIRS"):
-            shutil.rmtree(tmp, ignore_errors=True)
-    finish("geoToFoam makes checked OpenFOAM meshes")
+
+    run("geoToFoam-test-", checks, "geoToFoam makes checked OpenFOAM meshes")
 
 
 if __name__ == "__main__":

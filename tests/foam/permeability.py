@@ -14,13 +14,11 @@ Usage: permeability.py POROSPH SPHTOFOAM
 """
 import json
 import os
-import shutil
 import subprocess
 import sys
-import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from foam_test import check, finish, require_tools, root, tools  # noqa: E402
+from foam_test import check, require_tools, run, root, tools  # noqa: E402
 
 EXACT = 0.019406  # Sangani & Acrivos (1982), c = 0.2
 TEST_DP = "2.5e-5"  # l / 40
@@ -29,10 +27,10 @@ TEST_DP = "2.5e-5"  # l / 40
 def main():
     require_tools("gmsh", "gmshToFoam", "simpleFoam", "porousSimpleFoam", "scalarTransportFoam", "blockMesh", "topoSet")
     porosph, sph_to_foam = (os.path.abspath(p) for p in sys.argv[1:3])
-    tmp = tempfile.mkdtemp(prefix="permeability-test-")
     tut = os.path.join(root, "tutorials", "foam-crosscheck")
     env = dict(os.environ, SPHTOFOAM=sph_to_foam)
-    try:
+
+    def checks(tmp):
         out = os.path.join(tmp, "sph")
         subprocess.run([porosph, "run", os.path.join(tut, "cell-c0.2"), "--quiet", "--threads", "2", "--output", out,
                         "--set", f"particles.dp={TEST_DP}"], check=True)
@@ -69,10 +67,8 @@ def main():
         c = json.load(open(dc))
         check(c["converged"] and abs(c["difference"]) < 1e-3,
               f"porousSimpleFoam, two zones in series: pressure drop {100 * c['difference']:+.3f} % from Darcy's (limit 0.1 %)")
-    finally:
-        if not os.environ.get("POROSPH_KEEP_TEST_DIRS"):
-            shutil.rmtree(tmp, ignore_errors=True)
-    finish("permeability cross-check within tolerance")
+
+    run("permeability-test-", checks, "permeability cross-check within tolerance")
 
 
 if __name__ == "__main__":

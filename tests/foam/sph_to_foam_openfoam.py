@@ -16,12 +16,11 @@ import os
 import shutil
 import subprocess
 import sys
-import tempfile
 
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from foam_test import check, finish, require_tools, root  # noqa: E402
+from foam_test import check, require_tools, run, root  # noqa: E402
 from foamtools import foam  # noqa: E402
 from synthetic_sph import lattice, write_vtu  # noqa: E402
 
@@ -144,7 +143,7 @@ def disc_cell(tmp):
         rd.Update()
         arr = rd.GetOutput().GetCellData().GetArray("U")
         ok = arr is not None and np.allclose(vtk_to_numpy(arr), U, rtol=1e-6)
-    check(ok, f"foamToVTK converts time 1 without warnings; its internal.vtu holds our U")
+    check(ok, "foamToVTK converts time 1 without warnings; its internal.vtu holds our U")
     arrays, ncells = vtk_reader_arrays(case, "1", ["U", "p", "alpha.oil", "tracer"])
     ok = ncells == len(C) and all(a is not None for a in arrays.values())
     ok = ok and np.allclose(arrays["U"], U, rtol=1e-6, atol=0) and np.allclose(arrays["tracer"], T, rtol=1e-6)
@@ -179,12 +178,11 @@ boundary (sides { type wall; faces ((0 4 7 3) (1 2 6 5) (0 1 5 4) (3 7 6 2) (0 3
     n_p = len(lat)
     write_vtu(vtu, lat, {"velocity": np.stack([f, -f, np.zeros(n_p)], axis=1), "density": np.full(n_p, 1.0),
                          "pressure": f, "mass": np.full(n_p, dp**3), "kind": np.zeros(n_p, dtype=np.int32)})
-    sph_to_foam(vtu, case, "--time", "2", "--fields", "U,sphSupport,sphCellCentres")
+    sph_to_foam(vtu, case, "--time", "2", "--fields", "U,sphCellCentres")
     ours = foam.read_internal_field(os.path.join(case, "2", "sphCellCentres"))
     check(np.abs(ours - C).max() <= 1e-12, f"moved 3D box: cell centres match writeCellCentres (max diff "
           f"{np.abs(ours - C).max():.2e}, mesh size 1, {len(C)} cells)")
     U = foam.read_internal_field(os.path.join(case, "2", "U"))
-    S = foam.read_internal_field(os.path.join(case, "2", "sphSupport"))
     exact = 2 + C[:, 0] - 3 * C[:, 1] + 0.5 * C[:, 2]
     reach = 2 * 2 * dp + dp
     full = np.all((C > reach) & (C < 1 - reach), axis=1)
@@ -219,15 +217,13 @@ def damaged_inputs(tmp, case, vtu):
 
 def main():
     require_tools("postProcess", "foamToVTK", "foamDictionary", "gmshToFoam", "gmsh")
-    tmp = tempfile.mkdtemp(prefix="sphToFoam-test-")
-    try:
+
+    def checks(tmp):
         case, vtu = disc_cell(tmp)
         moved_box(tmp)
         damaged_inputs(tmp, case, vtu)
-    finally:
-        if not os.environ.get("POROSPH_KEEP_TEST_DIRS"):
-            shutil.rmtree(tmp, ignore_errors=True)
-    finish("sphToFoam agrees with OpenFOAM's tools")
+
+    run("sphToFoam-test-", checks, "sphToFoam agrees with OpenFOAM's tools")
 
 
 if __name__ == "__main__":
