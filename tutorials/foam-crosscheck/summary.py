@@ -34,7 +34,7 @@ def main():
     for c, r in cells:
         ex = r["exact_k_over_l2"]
         fe, se = r["foam"]["error"], r["sph"]["error"]
-        ok = ok and abs(fe) <= 0.01 and abs(se) <= 0.05
+        ok = ok and abs(fe) <= 0.01 and abs(se) <= 0.05 and r["foam"]["converged"] and r["sph"]["drift"] <= 0.005
         lines.append(f"{c:5.2f} {ex:10.6f} {r['foam']['k_over_l2']:11.6f} {100 * fe:+7.2f}% {r['sph']['k_over_l2']:10.6f} "
                      f"{100 * se:+7.2f}% {100 * r['k_difference']:+7.2f}% {r['velocity_l2']:7.4f}")
     lines.append("tolerances: simpleFoam 1 %, SPH 5 % (L2(U): relative L2 difference of the velocity fields on the mesh)")
