@@ -2,6 +2,8 @@
 add_library(porosph_core STATIC
   case/toml_table.cpp
   case/case_reader.cpp
+  case/multiphase_reader.cpp
+  case/hydrostatic.cpp
   case/particle_builder.cpp
   io/atomic_file.cpp
   io/vtu.cpp

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "case/case_config.hpp"
+#include "case/multiphase_reader.hpp"
 #include "case/toml_table.hpp"
 #include "core/particle_tag.hpp"
 
@@ -229,6 +230,7 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
       ph.density_diffusion = dd == "molteni" ? DensityDiffusion::molteni : DensityDiffusion::none;
       ph.delta = pt.number_or("delta", 0.1);
       require(ph.delta >= 0, pt, "delta", "must be >= 0");
+      read_multiphase_physics(pt, c);
       pt.finish();
     }
     if (ph.laminar && ph.max_nu() == 0 && ph.artificial_alpha == 0)
@@ -283,6 +285,7 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
         c.walls.push_back(r);
       }
     if (ph.groups.empty()) ph.groups.push_back(WallGroupSetup{"none", {0, 0, 0}});
+    read_multiphase_sections(top, c);
 
     auto tt = top.table("time");
     c.time.end = tt.number("end");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "case/hydrostatic.hpp"
 #include "io/io_error.hpp"
 #include "io/particle_io.hpp"
 
@@ -172,6 +173,7 @@ ParticleSet build_particles(const CaseConfig& c) {
   if (ps.count(Kind::fluid) == 0)
     throw CaseError(c.file.string() + ": the [[fluid]] regions contain no particle (regions outside the domain, or "
                                       "smaller than dp?)");
+  if (s.mp.hydrostatic_start) apply_hydrostatic_start(ps, s);
   return ps;
 }
 

@@ -27,6 +27,24 @@ PSPH_HD Real laminar_viscosity_pair(Real m_j, Real mu_i, Real mu_j, Real rho_i, 
   return m_j * (mu_i + mu_j) / (rho_i * rho_j) * r_dot_gradw / regularised_r2(r2, eta2);
 }
 
+// Interface viscosity between particles of different viscosity: the Morris pair carries mu_i + mu_j,
+// an arithmetic mean, which overstates the stress across a layer boundary. The harmonic option gives
+// each of the two the value 2 mu_i mu_j / (mu_i + mu_j) (their sum 4 mu_i mu_j / (mu_i + mu_j)), the
+// series conductance of two layers, as Cleary & Monaghan 1999 (J. Comput. Phys. 148, 227) do for heat
+// conduction; for equal viscosities both means agree.
+template <class Real>
+PSPH_HD Real harmonic_viscosity(Real mu_i, Real mu_j) {
+  const Real sum = mu_i + mu_j;
+  return sum > Real(0) ? Real(2) * mu_i * mu_j / sum : Real(0);
+}
+
+// An imposed mean pressure gradient G (a periodic channel driven by p0 - pL): dv_i/dt += -G / rho_i.
+// Unlike a body acceleration, the force per unit volume is the same in every phase.
+template <class Real>
+PSPH_HD Real driving_pressure_coefficient(Real rho_i) {
+  return Real(-1) / rho_i;
+}
+
 // Monaghan 1992 artificial viscosity:
 //   Pi_ij = -alpha cbar mu_ij / rhobar, mu_ij = h v_ij.r_ij / (r_ij^2 + eta^2), only when v_ij.r_ij < 0.
 // Coefficient of grad_i W_ij: -m_j Pi_ij.

@@ -6,6 +6,7 @@
 // Its density follows from p_w through the EOS, and in viscous terms it carries the ghost velocity
 // 2 v_w - v~_w, which puts a no-slip condition on the wall surface.
 #include "core/vec.hpp"
+#include "physics/eos.hpp"
 
 namespace porosph {
 
@@ -37,5 +38,16 @@ struct AdamiWallSums {
     return true;
   }
 };
+
+// Several phases: a wall particle stores one phase's density (its `phase` key), but towards a fluid
+// particle of phase i it acts as phase i, with the same volume m_w/rho0_w and the Adami pressure p_w:
+// mass m_w rho0_i/rho0_w and density EOS_i^-1(p_w). Otherwise a water-density wall would enter an air
+// particle's continuity (standard form), Morris viscosity (mu_w = rho_w nu_i) and symmetric pressure
+// terms a thousand times too heavy.
+template <class Real>
+PSPH_HD void wall_as_phase(const TaitEos<Real>& eos_i, const TaitEos<Real>& eos_w, Real p_w, Real& m_w, Real& rho_w) {
+  m_w *= eos_i.rho0 * eos_w.inv_rho0;
+  rho_w = eos_i.density(p_w);
+}
 
 }  // namespace porosph

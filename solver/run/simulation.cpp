@@ -130,7 +130,7 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   }
   write_history(0.0, 0, 0.0);
 
-  const double h = phys.h, c_max = phys.max_c0(), nu_max = phys.laminar ? phys.max_nu() : 0.0;
+  const double h = phys.h_min(), c_max = phys.max_c0(), nu_max = phys.laminar ? phys.max_nu() : 0.0;
   double dt_first = 0;
   Progress progress(cfg.time.end, opt.quiet);
   while (next_out < schedule.size()) {

@@ -4,7 +4,7 @@
 //   rho^{n+1} = rho^n + dt drho/dt(r^n, v^n)            continuity pass, then DensityUpdate
 //   walls from (rho^{n+1}, v^n)                          wall pass (Adami)
 //   v^{n+1}   = v^n + dt dv/dt(r^n, v^n, rho^{n+1})     momentum pass, then Advance
-//   r^{n+1}   = r^n + dt (v^{n+1} + XSPH correction)     Advance; walls move with their group velocity
+//   r^{n+1}   = r^n + dt (v^{n+1} + XSPH + shifting)     Advance; walls move with their group velocity
 // Density and velocity, which carry the sound waves, are updated one after the other (a symplectic
 // Euler pairing, stable for c dt / h below ~1); evaluating both from one state, as a single-sweep
 // kick-drift-kick does, amplifies sound waves every step.
@@ -17,6 +17,16 @@
 #include "sph/sph_params.hpp"
 
 namespace porosph {
+
+// The velocity a fluid particle is moved with: its own, plus the XSPH correction and the shifting
+// displacement per unit time (physics/shifting.hpp) when they are on.
+template <int D, class Real>
+PSPH_HD Real transport_velocity(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, int d,
+                                Real v) {
+  if (s.xsph) v += p.xsph[d][i];
+  if (s.mp.shifting) v += p.shift[d][i];
+  return v;
+}
 
 template <int D, class Real>
 struct DensityUpdateFunctor {
@@ -40,7 +50,7 @@ struct AdvanceFunctor {
       for (int d = 0; d < D; ++d) {
         const Real v = p.vel[d][i] + static_cast<Real>(dt) * p.acc[d][i];
         p.vel[d][i] = v;
-        p.displace(i, d, dt * static_cast<double>(s.xsph ? v + p.xsph[d][i] : v));
+        p.displace(i, d, dt * static_cast<double>(transport_velocity(p, s, i, d, v)));
       }
     } else {
       const auto& g = s.group[Tag::group(t)];
@@ -64,7 +74,7 @@ struct VerletUpdateFunctor {
       const Real dtr = static_cast<Real>(dt);
       for (int d = 0; d < D; ++d) {
         const Real v = p.vel[d][i], a = p.acc[d][i];
-        const Real dr = static_cast<Real>(dt) * (s.xsph ? v + p.xsph[d][i] : v) + Real(0.5) * dtr * dtr * a;
+        const Real dr = static_cast<Real>(dt) * transport_velocity(p, s, i, d, v) + Real(0.5) * dtr * dtr * a;
         p.displace(i, d, static_cast<double>(dr));
         p.vel[d][i] = euler ? v + dtr * a : vel_prev[d][i] + Real(2) * dtr * a;
         vel_prev[d][i] = v;

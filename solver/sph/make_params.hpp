@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "sph/make_multiphase_params.hpp"
 #include "sph/physics_setup.hpp"
 #include "sph/sph_params.hpp"
 
@@ -42,6 +43,8 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
   p.xsph_eps = static_cast<Real>(s.xsph_eps);
   p.density_diffusion = s.density_diffusion;
   p.delta_h_c0 = static_cast<Real>(s.delta * s.h * s.max_c0());
+  p.search2 = static_cast<Real>(s.support() * s.support());
+  p.mp = make_multiphase_params<D, Real>(s);
   return p;
 }
 

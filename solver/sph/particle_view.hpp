@@ -13,6 +13,8 @@ struct ParticleView {
   Real* vel[D];    // fluid: velocity; wall: ghost velocity after the wall pass
   Real* acc[D];    // dv/dt from the last interaction pass
   Real* xsph[D];   // XSPH velocity correction (null unless XSPH is on)
+  Real* shift[D];  // shifting displacement per unit time (null unless shifting is on)
+  Real* hsml;      // smoothing length (null unless it is adaptive)
   Real* rho;
   Real* pressure;  // from the wall pass: EOS of the fluid, Adami pressure of walls
   Real* drho;      // drho/dt from the last interaction pass

@@ -1,7 +1,7 @@
 #pragma once
 // Neighbour sweeps over fluid particles. Each accumulates some of the sums of PairTerms:
 //   ContinuityPass  drho/dt                        (symplectic integrator, first sweep)
-//   MomentumPass    dv/dt and XSPH                 (symplectic integrator, second sweep)
+//   MomentumPass    dv/dt, XSPH and shifting       (symplectic integrator, second sweep)
 //   FusedPass       both in one sweep              (Verlet integrator)
 #include "neighbours/neighbour_loop.hpp"
 #include "sph/pair_terms.hpp"
@@ -25,18 +25,24 @@ struct FluidPass {
     const V ri = PV::load(p.rel, i);
     Real drho = Real(0);
     V acc = V::zero(), xs = V::zero();
-    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
+    ShiftingSums<Real, D> sh;
+    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.search2, i,
                               [&](uint32_t j, const V& rij, Real r2) {
                                 const uint32_t tj = read_only(p.tag + j);
-                                const Real f = s.kernel.f(r2);
-                                if constexpr (do_cont) t.continuity(j, tj, rij, r2, f, drho);
-                                if constexpr (do_mom) t.momentum(j, tj, rij, r2, f, acc, xs);
+                                const PairKernel<D, Real> k = t.kernel(j, r2);
+                                if constexpr (do_cont) t.continuity(j, tj, rij, r2, k, drho);
+                                if constexpr (do_mom) t.momentum(j, tj, rij, r2, k, acc, xs, sh);
                               });
     if constexpr (do_cont) p.drho[i] = drho;
     if constexpr (do_mom) {
       acc += s.gravity;
+      if (s.mp.driving) acc += s.mp.pressure_gradient * driving_pressure_coefficient(t.rho_i);
       PV::store(p.acc, i, acc);
       if (s.xsph) PV::store(p.xsph, i, xs);
+      if (s.mp.shifting)
+        PV::store(p.shift, i,
+                  sh.velocity(s.mp.shift_a * t.h_i, sqrt_of(norm2(t.vi)), s.mp.shift_surface_threshold,
+                              s.mp.shift_free_surface, s.mp.shift_interface));
     }
   }
 };

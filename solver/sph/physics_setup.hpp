@@ -10,6 +10,7 @@
 #include "physics/density_diffusion.hpp"
 #include "physics/momentum.hpp"
 #include "physics/timestep.hpp"
+#include "sph/multiphase_setup.hpp"
 
 namespace porosph {
 
@@ -51,7 +52,12 @@ struct PhysicsSetup {
   Integrator integrator = Integrator::symplectic;
   int verlet_reset = 40;
 
-  double support() const { return 2.0 * h; }
+  MultiphaseSetup mp;
+
+  // The neighbour search radius: the kernel support 2h, or 2 h_max with an adaptive smoothing length.
+  double support() const { return 2.0 * h_max(); }
+  double h_max() const { return mp.variable_h.on ? h * mp.variable_h.lambda_max : h; }
+  double h_min() const { return mp.variable_h.on ? h * mp.variable_h.lambda_min : h; }
   double eta2() const { return 0.01 * h * h; }
   // With shared_B every phase gets the largest c0^2 rho0 / gamma; its sound speed follows from it.
   double shared_B() const {

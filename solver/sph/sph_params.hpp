@@ -8,6 +8,7 @@
 #include "physics/eos.hpp"
 #include "physics/kernel.hpp"
 #include "physics/momentum.hpp"
+#include "sph/multiphase_params.hpp"
 
 namespace porosph {
 
@@ -27,6 +28,7 @@ template <int D, class Real>
 struct SphParams {
   Wendland<D, Real> kernel;
   Real h, eta2;
+  Real search2;  // squared neighbour search radius: kernel.support2, or (2 h_max)^2 with variable h
   int n_phases;
   PhaseParams<Real> phase[kMaxPhases];
   int n_groups;
@@ -42,6 +44,8 @@ struct SphParams {
   Real xsph_eps;
   DensityDiffusion density_diffusion;
   Real delta_h_c0;  // delta * h * c0 of density diffusion
+
+  MultiphaseParams<D, Real> mp;
 };
 
 }  // namespace porosph

@@ -11,6 +11,7 @@
 #include "sph/particle_set.hpp"
 #include "sph/passes.hpp"
 #include "sph/reductions.hpp"
+#include "sph/smoothing_length_pass.hpp"
 #include "sph/wall_pass.hpp"
 
 namespace porosph {
@@ -48,7 +49,9 @@ class Stepper {
       up_real(vel_[d], ps.vel[d]);
       acc_[d] = exec_.template alloc<Real>(n_);
       if (params_.xsph) xsph_[d] = exec_.template alloc<Real>(n_);
+      if (params_.mp.shifting) shift_[d] = exec_.template alloc<Real>(n_);
     }
+    if (params_.mp.variable_h) hsml_ = exec_.template alloc<Real>(n_);
     rho_ = exec_.template alloc<Real>(n_);
     up_real(rho_, ps.rho);
     pressure_ = exec_.template alloc<Real>(n_);
@@ -71,6 +74,9 @@ class Stepper {
     exec_.fill(drho_, n_, Real(0));
     if (params_.xsph)
       for (int d = 0; d < D; ++d) exec_.fill(xsph_[d], n_, Real(0));
+    if (params_.mp.shifting)
+      for (int d = 0; d < D; ++d) exec_.fill(shift_[d], n_, Real(0));
+    if (params_.mp.variable_h) exec_.fill(hsml_, n_, params_.h);
     if (integrator_ == Integrator::verlet) {
       for (int d = 0; d < D; ++d) {
         vel_prev_[d] = exec_.template alloc<Real>(n_);
@@ -89,6 +95,7 @@ class Stepper {
   StepStats step_verlet(double dt) {
     const auto v = view();
     lap();
+    update_smoothing_length();
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
     exec_.for_each(n_, FusedPass<D, Real>{v, params_});
@@ -104,6 +111,7 @@ class Stepper {
   StepStats step_symplectic(double dt) {
     const auto v = view();
     lap();
+    update_smoothing_length();
     exec_.for_each(n_, ContinuityPass<D, Real>{v, params_});
     lap(StageTimes::continuity);
     exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
@@ -195,7 +203,9 @@ class Stepper {
       v.vel[d] = vel_[d].data();
       v.acc[d] = acc_[d].data();
       v.xsph[d] = params_.xsph ? xsph_[d].data() : nullptr;
+      v.shift[d] = params_.mp.shifting ? shift_[d].data() : nullptr;
     }
+    v.hsml = params_.mp.variable_h ? hsml_.data() : nullptr;
     v.rho = rho_.data();
     v.pressure = pressure_.data();
     v.drho = drho_.data();
@@ -210,6 +220,18 @@ class Stepper {
   }
 
  private:
+  // Adaptive smoothing length from the positions of this step (Sigalotti et al. 2006): pilot sweep,
+  // log-mean reduction, update. Not permuted with the particles: it is rebuilt before every use.
+  void update_smoothing_length() {
+    if (!params_.mp.variable_h) return;
+    const auto v = view();
+    exec_.for_each(n_, PilotDensityPass<D, Real>{v, params_});
+    const LogSum ls = exec_.reduce(n_, LogSum{}, LogPilotFunctor<D, Real>{v}, CombineLogSum{});
+    const Real log_mean = static_cast<Real>(ls.count ? ls.sum / static_cast<double>(ls.count) : 0.0);
+    exec_.for_each(n_, SmoothingLengthUpdate<D, Real>{v, params_, log_mean});
+    lap(StageTimes::neighbours);
+  }
+
   // Cell keys, sort by cell, reorder particle data, cell ranges.
   void rebuild() {
     exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
@@ -269,6 +291,7 @@ class Stepper {
   Buf<Real> vel_prev_[D], rho_prev_;  // Verlet only
   Buf<double> pos_[D];
   Buf<Real> rel_[D], vel_[D], acc_[D], xsph_[D];
+  Buf<Real> shift_[D], hsml_;  // shifting, adaptive smoothing length (only when on)
   Buf<Real> rho_, pressure_, drho_, mass_;
   Buf<uint32_t> tag_, id_, key_, perm_, cell_start_, cell_end_;
   Buf<double> tmp_d_;

@@ -4,6 +4,7 @@
 // the momentum sweep then reads instead of evaluating the EOS once per pair. Runs before that sweep.
 #include "neighbours/neighbour_loop.hpp"
 #include "physics/wall_adami.hpp"
+#include "sph/pair_kernel.hpp"
 #include "sph/particle_view.hpp"
 #include "sph/sph_params.hpp"
 
@@ -24,11 +25,12 @@ struct WallPassFunctor {
     using V = Vec<Real, D>;
     const V ri = ParticleView<D, Real>::load(p.rel, i);
     AdamiWallSums<Real, D> sums;
-    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
+    const Real h_i = s.mp.variable_h ? p.hsml[i] : s.h;
+    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.search2, i,
                               [&](uint32_t j, const V& rij, Real r2) {
                                 const uint32_t tj = p.tag[j];
                                 if (!Tag::is_fluid(tj)) return;
-                                const Real w = s.kernel.w(r2);
+                                const Real w = pair_kernel(s, h_i, p.hsml, j, r2).w.w(r2);
                                 const Real rho_j = p.rho[j];
                                 const Real p_j = s.phase[Tag::phase(tj)].eos.pressure(rho_j);
                                 sums.add(w, p_j, ParticleView<D, Real>::load(p.vel, j), rho_j, rij);

@@ -1,0 +1,32 @@
+#pragma once
+// The kernel of one pair: the case's fixed h, or with an adaptive smoothing length the symmetric pair
+// value h_ij = (h_i + h_j)/2 (physics/smoothing_length.hpp), which keeps every pair term antisymmetric.
+#include "physics/smoothing_length.hpp"
+#include "sph/sph_params.hpp"
+
+namespace porosph {
+
+template <int D, class Real>
+struct PairKernel {
+  Wendland<D, Real> w;  // W and its gradient for this pair's h
+  Real f;               // grad_i W_ij = f r_ij
+  Real eta2;            // 0.01 h_ij^2, the regularisation of 1/r^2
+};
+
+// h_i: the smoothing length of i (s.h when fixed); hsml: every particle's (null when fixed).
+template <int D, class Real>
+PSPH_HD PairKernel<D, Real> pair_kernel(const SphParams<D, Real>& s, Real h_i, const Real* hsml, uint32_t j, Real r2) {
+  PairKernel<D, Real> k;
+  if (!s.mp.variable_h) {
+    k.w = s.kernel;
+    k.eta2 = s.eta2;
+  } else {
+    const Real h = pair_smoothing_length(h_i, read_only(hsml + j));
+    k.w = Wendland<D, Real>::make(h);
+    k.eta2 = Real(0.01) * h * h;
+  }
+  k.f = k.w.f(r2);
+  return k;
+}
+
+}  // namespace porosph
