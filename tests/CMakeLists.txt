@@ -53,6 +53,25 @@ set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 900)
 add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*)
 set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
 
+# Multiphase (pairwise forces, shifting, adaptive h, density ratios): its own executable, labels
+# validation (cpu, cpufloat) and gpu (cuda). OMP_WAIT_POLICY=passive: on a shared, loaded machine
+# OpenMP's spinning barriers otherwise slow two-thread runs tens of times.
+add_executable(multiphase_tests
+  multiphase/multiphase_support.cpp
+  multiphase/test_two_layer.cpp
+  multiphase/test_laplace.cpp
+  multiphase/test_static_interface.cpp
+  multiphase/test_hysing.cpp)
+target_link_libraries(multiphase_tests PRIVATE porosph_test_support porosph_warnings)
+add_test(NAME multiphase COMMAND multiphase_tests --gtest_filter=*/cpu*:-*/cuda)
+set_tests_properties(multiphase PROPERTIES LABELS validation TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME gpu_multiphase COMMAND multiphase_tests --gtest_filter=*/cuda)
+set_tests_properties(gpu_multiphase PROPERTIES LABELS gpu TIMEOUT 900)
+add_executable(multiphase_unit_tests multiphase/test_units.cpp)
+target_link_libraries(multiphase_unit_tests PRIVATE porosph_test_support porosph_warnings)
+add_test(NAME multiphase_unit COMMAND multiphase_unit_tests)
+set_tests_properties(multiphase_unit PROPERTIES LABELS unit)
+
 # End to end: the executable, exit codes, and outputs opened by meshio and VTK (Debian's python3).
 set(POROSPH_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with meshio, vtk, numpy (Debian's)")
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_FILE:porosph>)

@@ -47,6 +47,16 @@ struct PairwiseCalibration {
     return dim == 2 ? c2 * x * x * x * x : c3 * x * x * x * x * x / dp;
   }
 
+  // Bulk virial pressure of a phase of like strength s: P = -v_D n^2 R^(D+1) s (negative: cohesion),
+  // v_2 = (pi/2) int_0^1 x^2 cos(kx) dx, v_3 = (2 pi/3) int_0^1 x^3 cos(kx) dx in magnitude. A background
+  // pressure of at least 2 |P| keeps the total pressure positive; below that, pairwise-bonded particles
+  // clump and the continuity density drifts up. Returns |P|.
+  static constexpr double v2 = 0.3033122419, v3 = 0.2988773848;
+  static double virial_pressure(int dim, double dp, double h, double s) {
+    const double x = 2 * h / dp;  // n^2 R^(D+1) = x^(D+1) / dp^(D-1)
+    return (dim == 2 ? v2 * x * x * x / dp : v3 * x * x * x * x / (dp * dp)) * s;
+  }
+
   // sigma = K (s_aa + s_bb - 2 s_ab) / 2 with the measured factor.
   static double K(int dim, double dp, double h) { return factor(dim, h / dp) * theory(dim, dp, h); }
 

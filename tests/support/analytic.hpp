@@ -24,4 +24,12 @@ inline double couette_u(double y, double t, double V0, double nu, double L, int 
   return u;
 }
 
+// V3: steady two-layer channel flow (Bird, Stewart & Lightfoot 2006, example 2.5-1): plates at y = 0 and
+// L, fluid I (mu1) below y = L/2, fluid II (mu2) above, driven by G = -dp/dx.
+inline double two_layer_u(double y, double G, double mu1, double mu2, double L) {
+  const double b = L / 2, x = (y - b) / b, s = mu1 + mu2;
+  const double mu = x < 0 ? mu1 : mu2;
+  return G * b * b / (2 * mu) * (2 * mu / s + (mu1 - mu2) / s * x - x * x);
+}
+
 }  // namespace porosph::test
