@@ -61,7 +61,8 @@ add_executable(multiphase_tests
   multiphase/test_two_layer.cpp
   multiphase/test_laplace.cpp
   multiphase/test_static_interface.cpp
-  multiphase/test_hysing.cpp)
+  multiphase/test_hysing.cpp
+  multiphase/test_adaptive_h.cpp)
 target_link_libraries(multiphase_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME multiphase COMMAND multiphase_tests --gtest_filter=*/cpu*:-*/cuda)
 set_tests_properties(multiphase PROPERTIES LABELS validation TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)

@@ -42,6 +42,7 @@ VtuData particles_to_vtu(const ParticleSet& ps, const PhysicsSetup& setup) {
   out.arrays.push_back(make_vtu_array("kind", 1, kind));
   out.arrays.push_back(make_vtu_array("group", 1, group));
   out.arrays.push_back(make_vtu_array("id", 1, id));
+  if (ps.h.size() == n) out.arrays.push_back(make_vtu_array("smoothing_length", 1, ps.h));
   return out;
 }
 

@@ -11,6 +11,7 @@ struct ParticleSet {
   int dim = 2;
   std::vector<double> pos[3], vel[3];
   std::vector<double> rho, mass;
+  std::vector<double> h;  // smoothing length, only from a run with an adaptive one (empty otherwise)
   std::vector<uint32_t> tag, id;
 
   size_t size() const { return rho.size(); }

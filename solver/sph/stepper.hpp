@@ -186,6 +186,12 @@ class Stepper {
     place(ps.rho, rbuf);
     exec_.download(rbuf.data(), mass_, n_);
     place(ps.mass, rbuf);
+    if (params_.mp.variable_h) {
+      exec_.download(rbuf.data(), hsml_, n_);
+      place(ps.h, rbuf);
+    } else {
+      ps.h.clear();
+    }
     ps.tag.assign(n_, 0);
     ps.id.resize(n_);
     for (uint32_t i = 0; i < n_; ++i) {
