@@ -8,7 +8,10 @@ add_library(porosph_core STATIC
   io/pvd.cpp
   io/history.cpp
   io/particle_io.cpp
-  run/progress.cpp
+  io/checkpoint.cpp
+    run/progress.cpp
+  run/signals.cpp
+
   run/simulation.cpp
   backends/backend_factory.cpp
   backends/cpu/cpu_backend.cpp)

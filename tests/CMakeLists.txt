@@ -58,7 +58,8 @@ set(POROSPH_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with meshio, v
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_FILE:porosph>)
 add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
                                        ${POROSPH_SYSTEM_PYTHON})
-set_tests_properties(cli outputs_readable PROPERTIES LABELS endtoend)
+add_test(NAME restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/restart.sh $<TARGET_FILE:porosph>)
+set_tests_properties(cli outputs_readable restart PROPERTIES LABELS endtoend)
 
 # Meshing (porosph-mesh, meshing/tests): only where gmsh's C++ API was found.
 if(TARGET porosph_meshing)

@@ -28,6 +28,9 @@ int run_command(const std::string& case_dir, const std::vector<std::string>& ove
   } catch (const BackendUnavailable& e) {
     std::fprintf(stderr, "porosph: %s\n", e.what());
     return exit_code::no_device;
+    } catch (const Interrupted& e) {
+    std::fprintf(stderr, "\nporosph: %s\n", e.what());
+    return 128 + e.signal();
   } catch (const SimulationError& e) {
     std::fprintf(stderr, "\nporosph: simulation failed: %s\n", e.what());
     return exit_code::failed_run;
@@ -65,6 +68,11 @@ int main(int argc, char** argv) {
       ->type_size(1)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    std::string restart;
+  auto* restart_opt = run->add_option("--restart", restart,
+                                      "continue from a checkpoint (default: OUTPUT/checkpoint.bin; "
+                                      "OUTPUT/checkpoint.prev.bin is the one before)")
+                          ->expected(0, 1);
   run->add_flag("--quiet", opt.quiet, "print errors only");
 
   try {
@@ -79,6 +87,9 @@ int main(int argc, char** argv) {
     app.exit(e);
     return porosph::exit_code::usage;
   }
-  if (run->parsed()) return run_command(case_dir, overrides, opt);
+    if (run->parsed()) {
+    if (restart_opt->count()) opt.restart = std::filesystem::path(restart);
+    return run_command(case_dir, overrides, opt);
+  }
   return porosph::exit_code::usage;
 }

@@ -8,6 +8,7 @@
 #include "sph/particle_set.hpp"
 #include "sph/physics_setup.hpp"
 #include "sph/step_stats.hpp"
+#include "sph/stepper_state.hpp"
 
 namespace porosph {
 
@@ -22,7 +23,9 @@ class Backend {
   virtual void download(ParticleSet& ps) = 0;
   virtual void enable_timing(bool on) = 0;  // per-stage timing (synchronises; benchmarks only)
   virtual StageTimes stage_times() const = 0;
-  virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
+    virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
+  virtual StepperState save_state() = 0;    // everything a checkpoint needs, in the backend's order
+  virtual void restore_state(const StepperState& s) = 0;
 };
 
 // Raised when a requested backend cannot run here (no GPU, built without CUDA).

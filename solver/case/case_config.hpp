@@ -54,7 +54,9 @@ struct CaseConfig {
   TimeControl time;
   std::string device = "cpu";  // cpu | cuda
   int threads = 0;
-  std::filesystem::path output_dir = "out";
+    std::filesystem::path output_dir = "out";
+  double checkpoint_interval = 0;         // simulated seconds between checkpoints (0: none by time)
+  double checkpoint_wall_interval = 600;  // wall seconds between checkpoints (0: none by wall time)
 };
 
 // Thrown for anything wrong in a case: the message names the file and, where known, the line and key.

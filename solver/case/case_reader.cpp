@@ -299,8 +299,10 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     require(c.time.output_interval >= 0, tt, "output_interval", "must be >= 0");
     if (tt.has("output_times")) {
       c.time.output_times = tt.numbers("output_times", 0);
-      for (double x : c.time.output_times)
-        if (x < 0 || x > c.time.end) tt.fail("output_times", "every output time must lie in [0, end]");
+            for (double x : c.time.output_times)
+        if (x < 0) tt.fail("output_times", "output times must be >= 0");
+      // times after the end are never reached (a shortened run with --set time.end=...)
+      std::erase_if(c.time.output_times, [&](double x) { return x > c.time.end; });
     }
     const std::string integ = tt.string_or("integrator", "symplectic");
     require(integ == "symplectic" || integ == "verlet", tt, "integrator", "must be \"symplectic\" or \"verlet\"");
@@ -313,7 +315,11 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
 
     if (top.has("output")) {
       auto ot = top.table("output");
-      c.output_dir = ot.string_or("directory", "out");
+            c.output_dir = ot.string_or("directory", "out");
+      c.checkpoint_interval = ot.number_or("checkpoint_interval", 0.0);
+      require(c.checkpoint_interval >= 0, ot, "checkpoint_interval", "must be >= 0 (0: off)");
+      c.checkpoint_wall_interval = ot.number_or("checkpoint_wall_interval", 600.0);
+      require(c.checkpoint_wall_interval >= 0, ot, "checkpoint_wall_interval", "must be >= 0 (0: off)");
       ot.finish();
     }
     if (c.output_dir.is_relative()) c.output_dir = c.dir / c.output_dir;

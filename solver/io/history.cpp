@@ -2,18 +2,43 @@
 
 #include <cerrno>
 #include <cstring>
+#include <fstream>
 
+#include "io/atomic_file.hpp"
 #include "io/io_error.hpp"
 
 namespace porosph {
 
-HistoryWriter::HistoryWriter(const std::filesystem::path& path, const std::vector<std::string>& columns)
+HistoryWriter::HistoryWriter(const std::filesystem::path& path, const std::vector<std::string>& columns,
+                             uint64_t resume_after_step)
     : path_(path), ncol_(columns.size()) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw IoError("cannot create '" + path.string() + "': " + std::strerror(errno));
   std::string head;
   for (size_t i = 0; i < columns.size(); ++i) head += (i ? "," : "") + columns[i];
   head += "\n";
+  if (resume_after_step != kFresh) {
+    // Rows the interrupted run wrote after its checkpoint would be written again: drop them.
+    std::ifstream in(path);
+    std::string kept = head, line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const size_t comma = line.find(',');
+      if (comma == std::string::npos || line.back() == ',') break;  // a torn last line
+      uint64_t step = 0;
+      try {
+        step = static_cast<uint64_t>(std::stod(line.substr(comma + 1)));
+      } catch (const std::exception&) {
+        break;
+      }
+      if (step > resume_after_step) break;
+      kept += line + "\n";
+    }
+    write_file_atomically(path, [&](std::string& out) { out = kept; });
+    f_ = std::fopen(path.c_str(), "a");
+    if (!f_) throw IoError("cannot append to '" + path.string() + "': " + std::strerror(errno));
+    return;
+  }
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw IoError("cannot create '" + path.string() + "': " + std::strerror(errno));
   if (std::fputs(head.c_str(), f_) < 0 || std::fflush(f_) != 0)
     throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
 }

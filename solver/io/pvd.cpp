@@ -8,6 +8,15 @@ namespace porosph {
 
 void PvdSeries::add(double time, const std::string& file_name) {
   entries_.emplace_back(time, file_name);
+  write();
+}
+
+void PvdSeries::restore(const std::vector<std::pair<double, std::string>>& entries) {
+  entries_ = entries;
+  write();
+}
+
+void PvdSeries::write() const {
   write_file_atomically(path_, [&](std::string& out) {
     out =
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"

@@ -9,11 +9,14 @@
 #include "backends/backend.hpp"
 #include "case/particle_builder.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/io_error.hpp"
 #include "io/history.hpp"
 #include "io/particle_io.hpp"
 #include "io/pvd.hpp"
 #include "run/async_output.hpp"
 #include "run/progress.hpp"
+#include "run/signals.hpp"
 
 namespace porosph {
 
@@ -73,17 +76,36 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
                  cfg.name.c_str(), phys.dim, sum.particles, sum.fluid, sum.wall, phys.dp, phys.h,
                  backend->description().c_str(), sum.output_dir.string().c_str());
 
-  backend->upload(ps);
+    // A restart continues the run a checkpoint froze: same particle order, time, outputs and history.
+  Checkpoint restart;
+  if (opt.restart) {
+    const auto file = opt.restart->empty() ? checkpoint_path(sum.output_dir) : *opt.restart;
+    restart = read_checkpoint(file);
+    if (restart.state.n != ps.size())
+      throw CaseError(file.string() + ": the checkpoint holds " + std::to_string(restart.state.n) +
+                      " particles but case '" + cfg.name + "' makes " + std::to_string(ps.size()));
+    try {
+      backend->restore_state(restart.state);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(file.string() + ": " + e.what());
+    }
+    if (!opt.quiet)
+      std::fprintf(stderr, "porosph: restarting from %s at t = %.9g, step %llu\n", file.string().c_str(),
+                   restart.run.time, static_cast<unsigned long long>(restart.run.step));
+  } else {
+    backend->upload(ps);
+  }
 
   PvdSeries pvd(sum.output_dir / "series.pvd");
+  if (opt.restart) pvd.restore(restart.run.outputs);
   std::vector<std::string> cols{"time", "step", "dt", "kinetic_energy"};
   for (const auto& p : phys.phases) cols.push_back("mass_" + p.name);
   for (int d = 0; d < phys.dim; ++d) cols.push_back(std::string("momentum_") + "xyz"[d]);
-  HistoryWriter history(sum.output_dir / "history.csv", cols);
+  HistoryWriter history(sum.output_dir / "history.csv", cols, opt.restart ? restart.run.step : HistoryWriter::kFresh);
 
   const std::vector<double> schedule = output_schedule(cfg.time);
-  size_t next_out = 0;
-  int frame = 0;
+  size_t next_out = opt.restart ? restart.run.next_out : 0;
+  int frame = opt.restart ? restart.run.frame : 0;
   AsyncOutput writer;
   ParticleSet snapshot;
   // The state is copied off the backend here; encoding and writing happen while the next steps run.
@@ -119,19 +141,40 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     throw SimulationError(what + buf + where + "; state written to " + (sum.output_dir / "failure.vtu").string());
   };
 
-  double t = 0;
-  uint64_t step = 0;
+    double t = opt.restart ? restart.run.time : 0.0;
+  uint64_t step = opt.restart ? restart.run.step : 0;
+  double dt_first = opt.restart ? restart.run.dt_first : 0.0;
   StepStats st = backend->stats();
   if (st.non_finite) fail("the initial state holds NaN or Inf", t, step, st.first_bad_id);
   if (st.lost) fail(std::to_string(st.lost) + " particles lie outside the domain", t, step, st.first_bad_id);
-  if (next_out < schedule.size() && schedule[next_out] <= 0) {
-    write_output(0.0);
-    ++next_out;
+  if (!opt.restart) {
+    if (next_out < schedule.size() && schedule[next_out] <= 0) {
+      write_output(0.0);
+      ++next_out;
+    }
+    write_history(0.0, 0, 0.0);
   }
-  write_history(0.0, 0, 0.0);
+
+  // Checkpoints: every checkpoint_interval of simulated time and checkpoint_wall_interval of wall time,
+  // on SIGINT/SIGTERM (then the run stops), and at the end.
+    uint64_t checkpointed_step = opt.restart ? step : ~uint64_t(0);
+  auto checkpoint = [&] {
+    if (checkpointed_step == step) return;
+    checkpointed_step = step;
+    writer.wait();  // the .pvd entries it lists must be on disk
+    Checkpoint c;
+    c.case_name = cfg.name;
+    c.device = backend->description();
+    c.run = RunState{t, step, frame, static_cast<uint32_t>(next_out), dt_first, pvd.entries()};
+    c.state = backend->save_state();
+    write_checkpoint(sum.output_dir, c);
+  };
+  const double ck_sim = cfg.checkpoint_interval, ck_wall = cfg.checkpoint_wall_interval;
+  double next_ck_sim = ck_sim > 0 ? (std::floor(t / ck_sim + 1e-9) + 1) * ck_sim : 1e300;
+  auto last_ck_wall = Clock::now();
+  StopSignals stop_signals;
 
   const double h = phys.h, c_max = phys.max_c0(), nu_max = phys.laminar ? phys.max_nu() : 0.0;
-  double dt_first = 0;
   Progress progress(cfg.time.end, opt.quiet);
   while (next_out < schedule.size()) {
     double dt = cfg.time.dt_fixed > 0
@@ -159,11 +202,25 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
       write_output(t);
       ++next_out;
     }
-    if (hit || step % static_cast<uint64_t>(cfg.time.history_every) == 0) write_history(t, step, dt);
+        if (hit || step % static_cast<uint64_t>(cfg.time.history_every) == 0) write_history(t, step, dt);
     progress.update(t, step, dt, sum.particles, hit && next_out == schedule.size());
+    if (const int sig = stop_signals.received()) {
+      progress.finish();
+      checkpoint();
+      throw Interrupted(sig, "stopped by signal " + std::to_string(sig) + " at step " + std::to_string(step) +
+                                 ", t = " + std::to_string(t) + "; checkpoint written to " +
+                                 checkpoint_path(sum.output_dir).string() + " (continue with --restart)");
+    }
+    const bool sim_due = t >= next_ck_sim * (1 - 1e-12);
+    const bool wall_due = ck_wall > 0 && std::chrono::duration<double>(Clock::now() - last_ck_wall).count() >= ck_wall;
+    if (sim_due || wall_due) {
+      checkpoint();
+      while (next_ck_sim <= t * (1 + 1e-12)) next_ck_sim += ck_sim;
+      last_ck_wall = Clock::now();
+    }
   }
   progress.finish();
-  writer.wait();
+  checkpoint();
   sum.steps = step;
   sum.time = t;
   sum.wall_seconds = std::chrono::duration<double>(Clock::now() - wall_start).count();

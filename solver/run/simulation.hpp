@@ -1,6 +1,7 @@
 #pragma once
 // The run driver: builds particles, picks the backend, advances in time, writes outputs.
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -12,13 +13,25 @@ struct RunOptions {
   std::string device;                // empty: the case's choice
   int threads = -1;                  // -1: the case's choice
   std::filesystem::path output_dir;  // empty: the case's choice
-  bool quiet = false;
+    bool quiet = false;
+  // Continue from a checkpoint: an empty path means <output>/checkpoint.bin.
+  std::optional<std::filesystem::path> restart;
 };
 
 // The run stopped because the simulation went wrong (NaN, particles lost, dt collapse).
 class SimulationError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// SIGINT or SIGTERM stopped the run after writing a checkpoint.
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted(int signal, const std::string& what) : std::runtime_error(what), signal_(signal) {}
+  int signal() const { return signal_; }
+
+ private:
+  int signal_;
 };
 
 struct RunSummary {

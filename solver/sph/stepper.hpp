@@ -11,6 +11,7 @@
 #include "sph/particle_set.hpp"
 #include "sph/passes.hpp"
 #include "sph/reductions.hpp"
+#include "sph/stepper_state.hpp"
 #include "sph/wall_pass.hpp"
 
 namespace porosph {
@@ -29,56 +30,25 @@ class Stepper {
   const SphParams<D, Real>& params() const { return params_; }
   uint32_t size() const { return n_; }
 
-  // Uploads particles (any order) and computes the derivatives of the initial state.
+  // Uploads particles (any order).
   void upload(const ParticleSet& ps) {
-    n_ = static_cast<uint32_t>(ps.size());
+    allocate(static_cast<uint32_t>(ps.size()));
     std::vector<Real> tmp(n_);
     auto up_real = [&](Buf<Real>& b, const std::vector<double>& src) {
       for (uint32_t i = 0; i < n_; ++i) tmp[i] = static_cast<Real>(src[i]);
       exec_.upload(b, tmp.data(), n_);
     };
-    const bool cell_mode = grid_.cell_relative;
     for (int d = 0; d < D; ++d) {
-      if (!cell_mode) {
-        pos_[d] = exec_.template alloc<double>(n_);
-        exec_.upload(pos_[d], ps.pos[d].data(), n_);
-      }
-      rel_[d] = exec_.template alloc<Real>(n_);
-      vel_[d] = exec_.template alloc<Real>(n_);
+      if (!grid_.cell_relative) exec_.upload(pos_[d], ps.pos[d].data(), n_);
       up_real(vel_[d], ps.vel[d]);
-      acc_[d] = exec_.template alloc<Real>(n_);
-      if (params_.xsph) xsph_[d] = exec_.template alloc<Real>(n_);
+      if (integrator_ == Integrator::verlet) up_real(vel_prev_[d], ps.vel[d]);
     }
-    rho_ = exec_.template alloc<Real>(n_);
     up_real(rho_, ps.rho);
-    pressure_ = exec_.template alloc<Real>(n_);
-    mass_ = exec_.template alloc<Real>(n_);
+    if (integrator_ == Integrator::verlet) up_real(rho_prev_, ps.rho);
     up_real(mass_, ps.mass);
-    drho_ = exec_.template alloc<Real>(n_);
-    tag_ = exec_.template alloc<uint32_t>(n_);
     exec_.upload(tag_, ps.tag.data(), n_);
-    id_ = exec_.template alloc<uint32_t>(n_);
     exec_.upload(id_, ps.id.data(), n_);
-    key_ = exec_.template alloc<uint32_t>(n_);
-    if (cell_mode) upload_cell_positions(ps);
-    perm_ = exec_.template alloc<uint32_t>(n_);
-        cell_start_ = exec_.template alloc<uint32_t>(grid_.key_count());
-    cell_end_ = exec_.template alloc<uint32_t>(grid_.key_count());
-    if (!cell_mode) tmp_d_ = exec_.template alloc<double>(n_);
-    tmp_r_ = exec_.template alloc<Real>(n_);
-    tmp_u_ = exec_.template alloc<uint32_t>(n_);
-    for (int d = 0; d < D; ++d) exec_.fill(acc_[d], n_, Real(0));
-    exec_.fill(drho_, n_, Real(0));
-    if (params_.xsph)
-      for (int d = 0; d < D; ++d) exec_.fill(xsph_[d], n_, Real(0));
-    if (integrator_ == Integrator::verlet) {
-      for (int d = 0; d < D; ++d) {
-        vel_prev_[d] = exec_.template alloc<Real>(n_);
-        up_real(vel_prev_[d], ps.vel[d]);
-      }
-      rho_prev_ = exec_.template alloc<Real>(n_);
-      up_real(rho_prev_, ps.rho);
-    }
+    if (grid_.cell_relative) upload_cell_positions(ps);
     verlet_count_ = 0;
     rebuild();
   }
@@ -132,6 +102,50 @@ class Stepper {
 
   StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view()}, CombineStats{}); }
   Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
+
+    // The full state in the current particle order (for checkpoints), and its restoration: a restored
+  // stepper continues exactly as the one that saved (the re-sort of a sorted order is the identity).
+  StepperState save_state() {
+    StepperState st;
+    st.dim = D;
+    st.real_size = sizeof(Real);
+    st.n = n_;
+    st.counter = verlet_count_;
+    for_each_state_array([&](const std::string& name, auto& buf) {
+      using T = typename std::remove_reference_t<decltype(buf)>::value_type;
+      StateArray a;
+      a.name = name;
+      a.element_size = sizeof(T);
+      a.bytes.resize(size_t(n_) * sizeof(T));
+      exec_.download(reinterpret_cast<T*>(a.bytes.data()), buf, n_);
+      st.arrays.push_back(std::move(a));
+    });
+    return st;
+  }
+
+  void restore_state(const StepperState& st) {
+    if (st.dim != D || st.real_size != sizeof(Real))
+      throw std::invalid_argument("the checkpoint was written by a " + std::to_string(st.dim) + "D backend with " +
+                                  std::to_string(8 * st.real_size) + "-bit reals; this backend is " +
+                                  std::to_string(D) + "D with " + std::to_string(8 * sizeof(Real)) + "-bit reals");
+    allocate(st.n);
+    verlet_count_ = st.counter;
+    size_t used = 0;
+    for_each_state_array([&](const std::string& name, auto& buf) {
+      using T = typename std::remove_reference_t<decltype(buf)>::value_type;
+      const StateArray* a = nullptr;
+      for (const auto& x : st.arrays)
+        if (x.name == name) a = &x;
+      if (!a || a->element_size != sizeof(T) || a->bytes.size() != size_t(n_) * sizeof(T))
+        throw std::invalid_argument("the checkpoint lacks array '" + name + "' of " + std::to_string(n_) +
+                                    " elements of " + std::to_string(sizeof(T)) + " bytes");
+      exec_.upload(buf, reinterpret_cast<const T*>(a->bytes.data()), n_);
+      ++used;
+    });
+    if (used != st.arrays.size())
+      throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");
+    rebuild();
+  }
 
   // Copies the state back in id order.
   void download(ParticleSet& ps) {
@@ -227,6 +241,60 @@ class Stepper {
     }
     permute(tag_, tmp_u_);
     permute(id_, tmp_u_);
+  }
+
+  // Every array, sized for n particles and zeroed where nothing is uploaded.
+  void allocate(uint32_t n) {
+    n_ = n;
+    const bool cell_mode = grid_.cell_relative;
+    for (int d = 0; d < D; ++d) {
+      if (!cell_mode) pos_[d] = exec_.template alloc<double>(n_);
+      rel_[d] = exec_.template alloc<Real>(n_);
+      vel_[d] = exec_.template alloc<Real>(n_);
+      acc_[d] = exec_.template alloc<Real>(n_);
+      exec_.fill(acc_[d], n_, Real(0));
+      if (params_.xsph) {
+        xsph_[d] = exec_.template alloc<Real>(n_);
+        exec_.fill(xsph_[d], n_, Real(0));
+      }
+      if (integrator_ == Integrator::verlet) vel_prev_[d] = exec_.template alloc<Real>(n_);
+    }
+    rho_ = exec_.template alloc<Real>(n_);
+    if (integrator_ == Integrator::verlet) rho_prev_ = exec_.template alloc<Real>(n_);
+    pressure_ = exec_.template alloc<Real>(n_);
+    mass_ = exec_.template alloc<Real>(n_);
+    drho_ = exec_.template alloc<Real>(n_);
+    exec_.fill(drho_, n_, Real(0));
+    tag_ = exec_.template alloc<uint32_t>(n_);
+    id_ = exec_.template alloc<uint32_t>(n_);
+    key_ = exec_.template alloc<uint32_t>(n_);
+    perm_ = exec_.template alloc<uint32_t>(n_);
+    cell_start_ = exec_.template alloc<uint32_t>(grid_.key_count());
+    cell_end_ = exec_.template alloc<uint32_t>(grid_.key_count());
+    if (!cell_mode) tmp_d_ = exec_.template alloc<double>(n_);
+    tmp_r_ = exec_.template alloc<Real>(n_);
+    tmp_u_ = exec_.template alloc<uint32_t>(n_);
+  }
+
+  // The arrays that make up the state (everything else is recomputed by a step or a rebuild).
+  template <class F>
+  void for_each_state_array(F&& f) {
+    static const char* axis[3] = {"x", "y", "z"};
+    for (int d = 0; d < D; ++d) {
+      if (!grid_.cell_relative) f(std::string("pos_") + axis[d], pos_[d]);
+      f(std::string("rel_") + axis[d], rel_[d]);
+      f(std::string("vel_") + axis[d], vel_[d]);
+      f(std::string("acc_") + axis[d], acc_[d]);
+      if (params_.xsph) f(std::string("xsph_") + axis[d], xsph_[d]);
+      if (integrator_ == Integrator::verlet) f(std::string("vel_prev_") + axis[d], vel_prev_[d]);
+    }
+    f("key", key_);
+    f("rho", rho_);
+    if (integrator_ == Integrator::verlet) f("rho_prev", rho_prev_);
+    f("drho", drho_);
+    f("mass", mass_);
+    f("tag", tag_);
+    f("id", id_);
   }
 
   // Cell-relative storage: the host bins the initial positions (double) into cell keys and offsets.

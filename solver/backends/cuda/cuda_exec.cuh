@@ -18,6 +18,7 @@ inline void cuda_check(cudaError_t e, const char* what) {
 template <class T>
 class DeviceBuffer {
  public:
+  using value_type = T;
   DeviceBuffer() = default;
   explicit DeviceBuffer(size_t n) : n_(n) {
     if (n) cuda_check(cudaMalloc(&p_, n * sizeof(T)), "cudaMalloc");

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Checkpoints and restarts (CPU backend): a run killed with SIGKILL and restarted from its last checkpoint
+# ends bit for bit where an uninterrupted run ends; SIGTERM writes a checkpoint and exits 143; damaged
+# checkpoints are refused with a message and the previous one can be used instead.
+set -u
+porosph="$1"
+case_dir="$(cd "$(dirname "$0")/../../tutorials/couette" && pwd)"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+fail=0
+args=(--set particles.dp=5e-5 --set time.end=0.12 --set "time.output_times=[0.06, 0.12]" --set output.checkpoint_interval=0.02
+      --threads 2 --quiet)
+ok() { echo "ok   $*"; }
+bad() { echo "FAIL $*"; fail=1; }
+
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" || bad "uninterrupted run"
+
+# SIGKILL once a checkpoint exists, then restart.
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/killed" &
+pid=$!
+for _ in $(seq 1 600); do [ -f "$tmp/killed/checkpoint.prev.bin" ] && break; sleep 0.05; done
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+[ -f "$tmp/killed/checkpoint.bin" ] || bad "no checkpoint before the kill"
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/killed" --restart || bad "restart after SIGKILL"
+for f in particles_0002.vtu history.csv series.pvd; do
+  if cmp -s "$tmp/full/$f" "$tmp/killed/$f"; then ok "restart after SIGKILL: $f identical"; else bad "restart after SIGKILL: $f differs"; fi
+done
+
+# SIGTERM: checkpoint, exit 143, then restart to the same end.
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/term" &
+pid=$!
+for _ in $(seq 1 600); do [ -f "$tmp/term/checkpoint.bin" ] && break; sleep 0.05; done
+kill -TERM $pid
+wait $pid
+code=$?
+[ "$code" = 143 ] && ok "SIGTERM exits 143" || bad "SIGTERM exit code $code"
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/term" --restart || bad "restart after SIGTERM"
+cmp -s "$tmp/full/particles_0002.vtu" "$tmp/term/particles_0002.vtu" && ok "restart after SIGTERM identical" ||
+  bad "restart after SIGTERM differs"
+
+# Damaged checkpoints.
+cp "$tmp/full/checkpoint.bin" "$tmp/flipped.bin"
+printf '\x55' | dd of="$tmp/flipped.bin" bs=1 seek=200 conv=notrunc 2>/dev/null
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" --restart "$tmp/flipped.bin" >"$tmp/msg" 2>&1
+code=$?
+[ "$code" = 5 ] && grep -q "flipped.bin: checkpoint checksum mismatch" "$tmp/msg" && ok "flipped byte refused" ||
+  { bad "flipped byte: exit $code"; cat "$tmp/msg"; }
+head -c 1000 "$tmp/full/checkpoint.bin" >"$tmp/cut.bin"
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" --restart "$tmp/cut.bin" >"$tmp/msg" 2>&1
+code=$?
+[ "$code" = 5 ] && grep -q "cut.bin: checkpoint is truncated" "$tmp/msg" && ok "truncated checkpoint refused" ||
+  { bad "truncated: exit $code"; cat "$tmp/msg"; }
+echo "not a checkpoint" >"$tmp/junk.bin"
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" --restart "$tmp/junk.bin" >"$tmp/msg" 2>&1
+[ $? = 5 ] && grep -q "not a PoroSPH checkpoint" "$tmp/msg" && ok "junk refused" || { bad "junk"; cat "$tmp/msg"; }
+"$porosph" run "$case_dir" "${args[@]}" --set particles.dp=1e-4 --set "domain.max=[1.2e-3, 1.2e-3]" \
+  --set "fluid=[{box = {min = [0.0, 0.0], max = [1.2e-3, 1.0e-3]}}]" --output "$tmp/full" --restart >"$tmp/msg" 2>&1
+[ $? = 3 ] && grep -q "particles but case" "$tmp/msg" && ok "checkpoint of another case refused" || { bad "other case"; cat "$tmp/msg"; }
+# the previous checkpoint is still usable
+"$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" --restart "$tmp/full/checkpoint.prev.bin" &&
+  ok "previous checkpoint restarts" || bad "previous checkpoint"
+exit $fail
