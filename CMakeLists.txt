@@ -53,9 +53,13 @@ add_subdirectory(solver)
 add_subdirectory(meshing)  # sets POROSPH_HAVE_GMSH
 add_subdirectory(foamTools)
 
+option(POROSPH_BUILD_FUZZERS "Build the libFuzzer targets (clang; see setup/fuzz.sh)" OFF)
 if(POROSPH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(POROSPH_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(POROSPH_BUILD_BENCH)
   add_subdirectory(bench)

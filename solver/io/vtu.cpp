@@ -3,6 +3,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "io/atomic_file.hpp"
@@ -113,6 +114,17 @@ Attributes tag_attributes(const std::string& text, size_t pos, size_t& end) {
     i = q1 + 1;
   }
   return a;
+}
+
+// A whole decimal number of an attribute, or nullopt.
+std::optional<uint64_t> parse_count(const std::string& s) {
+  if (s.empty() || s.size() > 19) return std::nullopt;
+  uint64_t v = 0;
+  for (char ch : s) {
+    if (ch < '0' || ch > '9') return std::nullopt;
+    v = v * 10 + static_cast<uint64_t>(ch - '0');
+  }
+  return v;
 }
 
 }  // namespace
@@ -282,12 +294,9 @@ VtuData read_vtu(const std::filesystem::path& path) {
   const size_t piece = text.find("<Piece", end);
   if (piece == std::string::npos) throw fail("no <Piece> element");
   Attributes pa = tag_attributes(text, piece, end);
-  uint64_t npoints = 0;
-  try {
-    npoints = std::stoull(pa.at("NumberOfPoints"));
-  } catch (const std::exception&) {
-    throw fail("<Piece> has no valid NumberOfPoints");
-  }
+  const auto np = parse_count(pa["NumberOfPoints"]);
+  if (!np || *np > (uint64_t(1) << 40)) throw fail("<Piece> has no valid NumberOfPoints");
+  const uint64_t npoints = *np;
   if (text.find("<Piece", end) != std::string::npos && text.find("<Piece", end) < text.find("<AppendedData"))
     throw fail("files with several pieces are not supported");
 
@@ -317,22 +326,24 @@ VtuData read_vtu(const std::filesystem::path& path) {
     arr.name = a.count("Name") ? a["Name"] : "";
     if (!parse_type(a["type"], arr.type))
       throw fail("array '" + arr.name + "' has unsupported type '" + a["type"] + "'");
-    arr.components = a.count("NumberOfComponents") ? std::atoi(a["NumberOfComponents"].c_str()) : 1;
-    if (arr.components < 1) throw fail("array '" + arr.name + "' has an invalid NumberOfComponents");
+    const auto comps = a.count("NumberOfComponents") ? parse_count(a["NumberOfComponents"]) : std::optional<uint64_t>(1);
+    if (!comps || *comps < 1 || *comps > 64) throw fail("array '" + arr.name + "' has an invalid NumberOfComponents");
+    arr.components = static_cast<int>(*comps);
     const uint64_t want = npoints * static_cast<uint64_t>(arr.components) * type_size(arr.type);
     const std::string format = a.count("format") ? a["format"] : "ascii";
     if (format == "appended") {
       if (base == std::string::npos) throw fail("array '" + arr.name + "' is appended but there is no <AppendedData>");
-      const uint64_t off = std::stoull(a.count("offset") ? a["offset"] : "0");
-      const size_t at = base + off;
+      const auto off = parse_count(a.count("offset") ? a["offset"] : "0");
+      if (!off) throw fail("array '" + arr.name + "' has an invalid offset");
+      const size_t at = base + *off;
       const size_t hs = header64 ? 8 : 4;
-      if (at + hs > text.size()) throw fail("array '" + arr.name + "' lies past the end of the file (truncated?)");
+      if (*off > text.size() || at + hs > text.size()) throw fail("array '" + arr.name + "' lies past the end of the file (truncated?)");
       uint64_t nbytes = 0;
       std::memcpy(&nbytes, text.data() + at, hs);
       if (nbytes != want)
         throw fail("array '" + arr.name + "' holds " + std::to_string(nbytes) + " bytes, expected " +
                    std::to_string(want));
-      if (at + hs + nbytes > text.size()) throw fail("array '" + arr.name + "' is cut short (truncated file)");
+      if (nbytes > text.size() || at + hs + nbytes > text.size()) throw fail("array '" + arr.name + "' is cut short (truncated file)");
       arr.bytes.assign(text.begin() + static_cast<std::ptrdiff_t>(at + hs),
                        text.begin() + static_cast<std::ptrdiff_t>(at + hs + nbytes));
     } else if (format == "ascii") {
