@@ -59,7 +59,9 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_F
 add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
                                        ${POROSPH_SYSTEM_PYTHON})
 add_test(NAME restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/restart.sh $<TARGET_FILE:porosph>)
-set_tests_properties(cli outputs_readable restart PROPERTIES LABELS endtoend)
+add_test(NAME blowup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/blowup.sh $<TARGET_FILE:porosph>
+                                ${POROSPH_SYSTEM_PYTHON})
+set_tests_properties(cli outputs_readable restart blowup PROPERTIES LABELS endtoend)
 
 # Meshing (porosph-mesh, meshing/tests): only where gmsh's C++ API was found.
 if(TARGET porosph_meshing)

@@ -40,7 +40,8 @@ struct TimeControl {
   TimestepLimits limits;
   double output_interval = 0;        // 0: only output_times (and the end)
   std::vector<double> output_times;  // extra output instants
-  int history_every = 100;           // steps between history.csv lines
+    int history_every = 100;           // steps between history.csv lines
+  double density_band[2] = {0.5, 2.0};  // rho / rho0 outside it stops the run (blow-up)
 };
 
 struct CaseConfig {

@@ -309,6 +309,13 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     ph.integrator = integ == "verlet" ? Integrator::verlet : Integrator::symplectic;
     ph.verlet_reset = tt.integer_or("verlet_reset", 40);
     require(ph.verlet_reset >= 1, tt, "verlet_reset", "must be >= 1");
+        if (tt.has("density_band")) {
+      const auto band = tt.numbers("density_band", 2);
+      require(band[0] > 0 && band[0] < 1 && band[1] > 1, tt, "density_band",
+              "must be [low, high] with 0 < low < 1 < high (rho / rho0)");
+      c.time.density_band[0] = band[0];
+      c.time.density_band[1] = band[1];
+    }
     c.time.history_every = tt.integer_or("history_every", 100);
     require(c.time.history_every > 0, tt, "history_every", "must be > 0");
     tt.finish();

@@ -197,7 +197,14 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     ++step;
     if (st.non_finite)
       fail("the solution became NaN or Inf (blow-up; try a smaller dt or cfl)", t, step, st.first_bad_id);
-    if (st.lost) fail(std::to_string(st.lost) + " particles left the domain", t, step, st.first_bad_id);
+        if (st.lost) fail(std::to_string(st.lost) + " particles left the domain", t, step, st.first_bad_id);
+    if (st.rho_min < cfg.time.density_band[0] || st.rho_max > cfg.time.density_band[1]) {
+      const bool low = st.rho_min < cfg.time.density_band[0];
+      char what[160];
+      std::snprintf(what, sizeof what, "density left the band [%g, %g] rho0 (rho/rho0 = %.6g)",
+                    cfg.time.density_band[0], cfg.time.density_band[1], low ? st.rho_min : st.rho_max);
+      fail(what, t, step, low ? st.rho_min_id : st.rho_max_id);
+    }
     if (hit) {
       write_output(t);
       ++next_out;

@@ -1,6 +1,7 @@
 #pragma once
 // Per-particle contributions to StepStats and Totals; the backend reduces them.
 #include "sph/particle_view.hpp"
+#include "sph/sph_params.hpp"
 #include "sph/step_stats.hpp"
 
 namespace porosph {
@@ -8,6 +9,7 @@ namespace porosph {
 template <int D, class Real>
 struct StepStatsFunctor {
   ParticleView<D, Real> p;
+  SphParams<D, Real> s;
 
   PSPH_HD StepStats operator()(uint32_t i) const {
     StepStats s;
@@ -31,9 +33,10 @@ struct StepStatsFunctor {
       if (p.id[i] < s.first_bad_id) s.first_bad_id = p.id[i];
       return s;
     }
-    s.v_max2 = v2;
+        s.v_max2 = v2;
     s.a_max2 = a2;
-    s.rho_min = s.rho_max = r;
+    s.rho_min = s.rho_max = r * static_cast<double>(this->s.phase[Tag::phase(p.tag[i])].eos.inv_rho0);
+    s.rho_min_id = s.rho_max_id = p.id[i];
     return s;
   }
 };

@@ -100,7 +100,7 @@ class Stepper {
   void enable_timing(bool on) { timing_ = on; }
   const StageTimes& stage_times() const { return times_; }
 
-  StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view()}, CombineStats{}); }
+  StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view(), params_}, CombineStats{}); }
   Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
 
     // The full state in the current particle order (for checkpoints), and its restoration: a restored
