@@ -24,7 +24,7 @@ if [ "${SKIP_TESTS:-0}" != 1 ]; then
   "$build/tests/validation_tests" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/gpu_tests.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/gpu_tests.log" | tee -a "$out/summary.txt"
   log compute-sanitizer
-  for tool in memcheck racecheck; do
+  for tool in ${SANITIZERS:-memcheck racecheck}; do
     compute-sanitizer --tool $tool --error-exitcode 9 "$build/tests/validation_tests" \
       --gtest_filter='Backends/RestBox.*/cuda' >"$out/sanitizer_$tool.log" 2>&1
     echo "$tool exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_$tool.log" | tail -1)" | tee -a "$out/summary.txt"
