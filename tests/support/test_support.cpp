@@ -27,7 +27,11 @@ std::filesystem::path TempDir::write(const std::string& name, const std::string&
   return p;
 }
 
-std::filesystem::path source_root() { return std::filesystem::path(POROSPH_SOURCE_DIR); }
+// POROSPH_SOURCE_DIR in the environment wins: test binaries built on one machine and run on another.
+std::filesystem::path source_root() {
+  const char* env = std::getenv("POROSPH_SOURCE_DIR");
+  return std::filesystem::path(env && *env ? env : POROSPH_SOURCE_DIR);
+}
 
 std::vector<double> Frame::column(const std::string& array, int component) const {
   const VtuArray* a = data.find(array);
