@@ -40,7 +40,8 @@ struct TimeControl {
   TimestepLimits limits;
   double output_interval = 0;        // 0: only output_times (and the end)
   std::vector<double> output_times;  // extra output instants
-  int history_every = 100;           // steps between history.csv lines
+    int history_every = 100;           // steps between history.csv lines
+  double density_band[2] = {0.5, 2.0};  // rho / rho0 outside it stops the run (blow-up)
 };
 
 struct CaseConfig {
@@ -54,7 +55,9 @@ struct CaseConfig {
   TimeControl time;
   std::string device = "cpu";  // cpu | cuda
   int threads = 0;
-  std::filesystem::path output_dir = "out";
+    std::filesystem::path output_dir = "out";
+  double checkpoint_interval = 0;         // simulated seconds between checkpoints (0: none by time)
+  double checkpoint_wall_interval = 600;  // wall seconds between checkpoints (0: none by wall time)
 };
 
 // Thrown for anything wrong in a case: the message names the file and, where known, the line and key.

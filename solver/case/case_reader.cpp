@@ -302,21 +302,34 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     require(c.time.output_interval >= 0, tt, "output_interval", "must be >= 0");
     if (tt.has("output_times")) {
       c.time.output_times = tt.numbers("output_times", 0);
-      for (double x : c.time.output_times)
-        if (x < 0 || x > c.time.end) tt.fail("output_times", "every output time must lie in [0, end]");
+            for (double x : c.time.output_times)
+        if (x < 0) tt.fail("output_times", "output times must be >= 0");
+      // times after the end are never reached (a shortened run with --set time.end=...)
+      std::erase_if(c.time.output_times, [&](double x) { return x > c.time.end; });
     }
     const std::string integ = tt.string_or("integrator", "symplectic");
     require(integ == "symplectic" || integ == "verlet", tt, "integrator", "must be \"symplectic\" or \"verlet\"");
     ph.integrator = integ == "verlet" ? Integrator::verlet : Integrator::symplectic;
     ph.verlet_reset = tt.integer_or("verlet_reset", 40);
     require(ph.verlet_reset >= 1, tt, "verlet_reset", "must be >= 1");
+        if (tt.has("density_band")) {
+      const auto band = tt.numbers("density_band", 2);
+      require(band[0] > 0 && band[0] < 1 && band[1] > 1, tt, "density_band",
+              "must be [low, high] with 0 < low < 1 < high (rho / rho0)");
+      c.time.density_band[0] = band[0];
+      c.time.density_band[1] = band[1];
+    }
     c.time.history_every = tt.integer_or("history_every", 100);
     require(c.time.history_every > 0, tt, "history_every", "must be > 0");
     tt.finish();
 
     if (top.has("output")) {
       auto ot = top.table("output");
-      c.output_dir = ot.string_or("directory", "out");
+            c.output_dir = ot.string_or("directory", "out");
+      c.checkpoint_interval = ot.number_or("checkpoint_interval", 0.0);
+      require(c.checkpoint_interval >= 0, ot, "checkpoint_interval", "must be >= 0 (0: off)");
+      c.checkpoint_wall_interval = ot.number_or("checkpoint_wall_interval", 600.0);
+      require(c.checkpoint_wall_interval >= 0, ot, "checkpoint_wall_interval", "must be >= 0 (0: off)");
       ot.finish();
     }
     if (c.output_dir.is_relative()) c.output_dir = c.dir / c.output_dir;
