@@ -61,7 +61,9 @@ add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outp
 add_test(NAME restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/restart.sh $<TARGET_FILE:porosph>)
 add_test(NAME blowup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/blowup.sh $<TARGET_FILE:porosph>
                                 ${POROSPH_SYSTEM_PYTHON})
-set_tests_properties(cli outputs_readable restart blowup PROPERTIES LABELS endtoend)
+add_test(NAME disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/diskfull.sh $<TARGET_FILE:porosph>)
+set_tests_properties(disk_full PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(cli outputs_readable restart blowup disk_full PROPERTIES LABELS endtoend)
 
 # Meshing (porosph-mesh, meshing/tests): only where gmsh's C++ API was found.
 if(TARGET porosph_meshing)

@@ -50,6 +50,21 @@ fi
 chmod 0755 "$tmp"
 check runs 0 "done" -- "$porosph" run "$tmp/ok.toml" --output "$tmp/o1"
 check output-file-in-the-way 5 "cannot create output directory" -- bash -c "touch '$tmp/file'; '$porosph' run '$tmp/ok.toml' --output '$tmp/file/x'"
+# Particle files named by a case: missing, truncated, malformed.
+file_case() {  # file_case NAME FILE: ok.toml with the fluid read from FILE
+  sed 's|^box = { min = \[0.0, 0.0\], max = \[0.02, 0.02\] }$|file = "'"$2"'"|' "$tmp/ok.toml" >"$tmp/$1.toml"
+}
+file_case missing-file nowhere.vtu
+check missing-particle-file 3 "particle file '.*nowhere.vtu' does not exist" -- "$porosph" run "$tmp/missing-file.toml" --output "$tmp/o3"
+head -c 3000 "$tmp/o1/particles_0000.vtu" >"$tmp/cut.vtu"
+file_case cut-file cut.vtu
+check truncated-particle-file 3 "cut.vtu: not a readable VTU file: .*truncated" -- "$porosph" run "$tmp/cut-file.toml" --output "$tmp/o4"
+printf 'x,y\n0.001,0.001\n0.002\n' >"$tmp/short.csv"
+file_case short-row short.csv
+check short-csv-row 3 "short.csv:3: expected 2 values, got 1" -- "$porosph" run "$tmp/short-row.toml" --output "$tmp/o5"
+printf 'x,y\n0.001,nan\n' >"$tmp/nan.csv"
+file_case nan-row nan.csv
+check nan-in-particle-file 3 "nan.csv. has a non-finite position" -- "$porosph" run "$tmp/nan-row.toml" --output "$tmp/o6"
 if ! "$porosph" --version | grep -q cuda; then
   check no-cuda 6 "without the CUDA backend" -- "$porosph" run "$tmp/ok.toml" --device cuda --output "$tmp/o2"
 fi
