@@ -227,7 +227,9 @@ class Stepper {
   // Cell keys, sort by cell, reorder particle data, cell ranges.
   void rebuild() {
     exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
-        exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_start_.data(), cell_end_.data());
+        // tmp_u_ is free until the reordering below, so the sort may use it
+        exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_start_.data(), cell_end_.data(),
+                         tmp_u_.data());
     for (int d = 0; d < D; ++d) {
       if (!grid_.cell_relative) permute(pos_[d], tmp_d_);
       permute(rel_[d], tmp_r_);

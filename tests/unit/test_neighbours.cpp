@@ -48,7 +48,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     v.pos[d] = pos[d].data();
     v.rel[d] = rel[d].data();
   }
-    v.key = key.data();
+  v.key = key.data();
   v.tag = tag.data();
   v.grid = grid;
   // Bin from scratch; in cell-relative mode, also move every particle by up to two cells and re-bin, which
@@ -87,7 +87,8 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     exec.for_each(n, CellKeyFunctor<D, double>{v});
   }
   for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.lost_key()) << "particle " << i << " lost";
-  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), start.data(), end.data());
+  std::vector<uint32_t> scratch(n);
+  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), start.data(), end.data(), scratch.data());
   ASSERT_TRUE(std::is_sorted(key.begin(), key.end()));
   // reorder positions like the stepper does
   for (int d = 0; d < D; ++d) {
@@ -98,7 +99,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     }
     pos[d] = a;
     rel[d] = b;
-        v.pos[d] = pos[d].data();
+    v.pos[d] = pos[d].data();
     v.rel[d] = rel[d].data();
   }
   {

@@ -60,9 +60,10 @@ class OmpExec {
   }
 
   // Stable counting sort of keys in [0, nkeys): keys are sorted in place, perm[i] is the old index of
-  // the particle now at i, and [cell_start[k], cell_end[k]) is the range of key k.
-  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start,
-                  uint32_t* cell_end) {
+  // the particle now at i, and [cell_start[k], cell_end[k]) is the range of key k. (The n-word scratch
+  // the GPU sort needs is not used here.)
+  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start, uint32_t* cell_end,
+                  uint32_t* /*scratch*/) {
     count_.assign(nkeys + 1, 0u);
     for (uint32_t i = 0; i < n; ++i) ++count_[keys[i] + 1];
     for (uint32_t k = 0; k < nkeys; ++k) count_[k + 1] += count_[k];

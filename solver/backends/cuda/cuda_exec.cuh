@@ -162,26 +162,26 @@ class CudaExec {
   }
 
   // CUB radix sort of (key, index) pairs in double-buffer mode, whose scratch is tiny; only the bits
-  // that cell keys use are sorted.
-  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start,
-                  uint32_t* cell_end) {
+  // that cell keys use are sorted. The alternate key buffer is the caller's scratch (n words it does not
+  // need across the call): one array less per particle.
+  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start, uint32_t* cell_end,
+                  uint32_t* scratch) {
     if (sort_n_ < n) {
-      keys_alt_ = Buffer<uint32_t>(n);
       iota_ = Buffer<uint32_t>(n);
       sort_n_ = n;
-      sort_bytes_ = 2 * n * sizeof(uint32_t) + sort_temp_bytes_;
+      sort_bytes_ = n * sizeof(uint32_t) + sort_temp_bytes_;
     }
     iota_kernel<<<blocks(n), kThreads, 0, stream_>>>(iota_.data(), n);
     check_launch("iota");
     int end_bit = 1;
     while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
-    cub::DoubleBuffer<uint32_t> k(keys, keys_alt_.data()), v(iota_.data(), perm);
+    cub::DoubleBuffer<uint32_t> k(keys, scratch), v(iota_.data(), perm);
     size_t temp = 0;
     cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, k, v, n, 0, end_bit, stream_), "SortPairs size");
     if (temp > sort_temp_bytes_) {
       sort_temp_ = Buffer<unsigned char>(temp);
       sort_temp_bytes_ = temp;
-      sort_bytes_ = 2 * n * sizeof(uint32_t) + temp;
+      sort_bytes_ = n * sizeof(uint32_t) + temp;
     }
     cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, k, v, n, 0, end_bit, stream_), "SortPairs");
     if (k.Current() != keys)
@@ -209,7 +209,7 @@ class CudaExec {
   cudaStream_t stream_ = nullptr;
   Buffer<unsigned char> reduce_buf_, sort_temp_;
   size_t reduce_bytes_ = 0, sort_temp_bytes_ = 0;
-  Buffer<uint32_t> keys_alt_, iota_;
+  Buffer<uint32_t> iota_;
   uint32_t sort_n_ = 0;
   size_t bytes_ = 0, sort_bytes_ = 0;
 };
