@@ -2,12 +2,14 @@
 add_library(porosph_core STATIC
   case/toml_table.cpp
   case/case_reader.cpp
+  case/species_reader.cpp
   case/particle_builder.cpp
   io/atomic_file.cpp
   io/vtu.cpp
   io/pvd.cpp
   io/history.cpp
   io/particle_io.cpp
+  io/line_probe.cpp
   run/progress.cpp
   run/simulation.cpp
   backends/backend_factory.cpp

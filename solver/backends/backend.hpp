@@ -19,6 +19,7 @@ class Backend {
   virtual StepStats step(double dt) = 0;
   virtual StepStats stats() = 0;
   virtual Totals totals() = 0;
+  virtual SpeciesTotals species_totals() = 0;  // amount of each species in the fluid
   virtual void download(ParticleSet& ps) = 0;
   virtual void enable_timing(bool on) = 0;  // per-stage timing (synchronises; benchmarks only)
   virtual StageTimes stage_times() const = 0;

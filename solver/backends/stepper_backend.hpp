@@ -2,6 +2,7 @@
 // Adapts a Stepper (one dimension, precision and Exec) to the Backend interface.
 #include "backends/backend.hpp"
 #include "sph/make_params.hpp"
+#include "sph/make_species_params.hpp"
 #include "sph/stepper.hpp"
 
 namespace porosph {
@@ -13,7 +14,7 @@ class StepperBackend final : public Backend {
                  bool cell_relative)
       : exec_(std::move(exec)),
         stepper_(*exec_, make_grid<D, Real>(setup, reach, cell_relative), make_sph_params<D, Real>(setup),
-                 setup.integrator, setup.verlet_reset),
+                 setup.integrator, setup.verlet_reset, make_species_params<Real>(setup)),
         description_(std::move(description)) {}
 
   std::string description() const override { return description_; }
@@ -21,6 +22,7 @@ class StepperBackend final : public Backend {
   StepStats step(double dt) override { return stepper_.step(dt); }
   StepStats stats() override { return stepper_.stats(); }
   Totals totals() override { return stepper_.totals(); }
+  SpeciesTotals species_totals() override { return stepper_.species_totals(); }
   void download(ParticleSet& ps) override { stepper_.download(ps); }
   void enable_timing(bool on) override { stepper_.enable_timing(on); }
   StageTimes stage_times() const override { return stepper_.stage_times(); }

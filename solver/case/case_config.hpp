@@ -23,15 +23,24 @@ struct FluidRegion {
   Shape shape;
   int phase = 0;
   double velocity[3] = {0, 0, 0};
-  std::string where;  // "file:line" of the entry, for messages
+  std::vector<double> concentration;  // initial value per species (file particles: unless the file has C.<name>)
+  std::string where;                  // "file:line" of the entry, for messages
 };
 
 struct WallRegion {
   Shape shape;
-  bool hollow = false;  // keep only the wall_layers next to the surface of a box or sphere
-  int group = 0;  // index into PhysicsSetup::groups
-  int phase = 0;  // the phase whose EOS turns the wall pressure into a density
+  bool hollow = false;                // keep only the wall_layers next to the surface of a box or sphere
+  int group = 0;                      // index into PhysicsSetup::groups
+  int phase = 0;                      // the phase whose EOS turns the wall pressure into a density
+  std::vector<double> concentration;  // held value per species (used where the group holds it fixed)
   std::string where;
+};
+
+// A line along which species concentrations (and density) are interpolated at every output time.
+struct LineProbe {
+  std::string name;  // file line_<name>.csv
+  double from[3] = {0, 0, 0}, to[3] = {0, 0, 0};
+  int points = 101;
 };
 
 struct TimeControl {
@@ -55,6 +64,7 @@ struct CaseConfig {
   std::string device = "cpu";  // cpu | cuda
   int threads = 0;
   std::filesystem::path output_dir = "out";
+  std::vector<LineProbe> lines;
 };
 
 // Thrown for anything wrong in a case: the message names the file and, where known, the line and key.

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "case/case_config.hpp"
+#include "case/species_reader.hpp"
 #include "case/toml_table.hpp"
 #include "core/particle_tag.hpp"
 
@@ -207,6 +208,7 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     if (ph.phases.empty()) top.fail_table("at least one [[phases]] entry is required");
     if (ph.phases.size() > static_cast<size_t>(kMaxPhases))
       top.fail("phases", "at most " + std::to_string(kMaxPhases) + " phases");
+    read_species(top, c);
 
     if (top.has("physics")) {
       auto pt = top.table("physics");
@@ -229,6 +231,10 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
       ph.density_diffusion = dd == "molteni" ? DensityDiffusion::molteni : DensityDiffusion::none;
       ph.delta = pt.number_or("delta", 0.1);
       require(ph.delta >= 0, pt, "delta", "must be >= 0");
+      const std::string da = pt.string_or("diffusion_average", "harmonic");
+      require(da == "harmonic" || da == "arithmetic", pt, "diffusion_average",
+              "must be \"harmonic\" or \"arithmetic\"");
+      ph.transport.average = da == "arithmetic" ? PairAverage::arithmetic : PairAverage::harmonic;
       pt.finish();
     }
     if (ph.laminar && ph.max_nu() == 0 && ph.artificial_alpha == 0)
@@ -241,6 +247,7 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
         r.phase = phase_index(ft, c, "phase");
         r.shape = read_shape(ft, c, false, c.wall_layers);
         if (ft.has("velocity")) read_vector(ft, "velocity", ph.dim, r.velocity);
+        r.concentration = read_concentration(ft, c);
         ft.finish();
         c.fluids.push_back(r);
       }
@@ -259,6 +266,8 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
         r.phase = phase_index(wt, c, "phase");
         r.shape = read_shape(wt, c, true, c.wall_layers);
         r.hollow = wt.boolean_or("hollow", false);
+        uint32_t fixed = 0;  // species this wall holds at a value (the rest see a zero-flux wall)
+        r.concentration = read_concentration(wt, c, &fixed);
         if (r.hollow && r.shape.type != Shape::Type::box && r.shape.type != Shape::Type::sphere)
           wt.fail("hollow", "only a box or a sphere can be hollow");
         int g = -1;
@@ -273,10 +282,14 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
           for (int d = 0; d < 3; ++d) gs.velocity[d] = velocity[d];
           ph.groups.push_back(gs);
           g = static_cast<int>(ph.groups.size()) - 1;
-        } else if (has_velocity) {
-          for (int d = 0; d < ph.dim; ++d)
-            if (ph.groups[g].velocity[d] != velocity[d])
-              wt.fail("velocity", "differs from the velocity of group '" + group + "' given earlier");
+          ph.groups[g].fixed_species = fixed;
+        } else {
+          if (has_velocity)
+            for (int d = 0; d < ph.dim; ++d)
+              if (ph.groups[g].velocity[d] != velocity[d])
+                wt.fail("velocity", "differs from the velocity of group '" + group + "' given earlier");
+          if (fixed != ph.groups[g].fixed_species)
+            wt.fail_table("entries of wall group '" + group + "' must hold the same species fixed (concentration)");
         }
         wt.finish();
         r.group = g;
@@ -295,6 +308,10 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     require(c.time.limits.force > 0 && c.time.limits.force <= 1, tt, "force_factor", "must be in (0, 1]");
     c.time.limits.viscous = tt.number_or("viscous_factor", c.time.limits.viscous);
     require(c.time.limits.viscous > 0 && c.time.limits.viscous <= 1, tt, "viscous_factor", "must be in (0, 1]");
+    c.time.limits.diffusion = tt.number_or("diffusion_factor", c.time.limits.diffusion);
+    require(c.time.limits.diffusion > 0 && c.time.limits.diffusion <= 1, tt, "diffusion_factor", "must be in (0, 1]");
+    c.time.limits.reaction = tt.number_or("reaction_factor", c.time.limits.reaction);
+    require(c.time.limits.reaction > 0 && c.time.limits.reaction <= 1, tt, "reaction_factor", "must be in (0, 1]");
     c.time.output_interval = tt.number_or("output_interval", 0.0);
     require(c.time.output_interval >= 0, tt, "output_interval", "must be >= 0");
     if (tt.has("output_times")) {
@@ -314,6 +331,7 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     if (top.has("output")) {
       auto ot = top.table("output");
       c.output_dir = ot.string_or("directory", "out");
+      read_line_probes(ot, c);
       ot.finish();
     }
     if (c.output_dir.is_relative()) c.output_dir = c.dir / c.output_dir;

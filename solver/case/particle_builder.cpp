@@ -5,6 +5,7 @@
 
 #include "io/io_error.hpp"
 #include "io/particle_io.hpp"
+#include "sph/make_species_params.hpp"
 
 namespace porosph {
 
@@ -37,6 +38,8 @@ struct Point {
   double v[3];
   uint32_t tag;
   double rho0;
+  int32_t region;    // fluids first, then walls: where the concentrations come from
+  int32_t row = -1;  // file particles: their row in the file
 };
 
 template <class Visit>
@@ -80,13 +83,20 @@ double depth_inside(const Shape& s, int dim, const double x[3]) {
   return depth;
 }
 
-void add_file_points(const Shape& s, const CaseConfig& c, uint32_t tag, double rho0, std::vector<Point>& out,
-                     const std::string& where) {
+// Per species, the file's C.<name> array (empty when the file has none: the region's value is used).
+using FileConcentrations = std::vector<std::vector<double>>;
+
+void add_file_points(const Shape& s, const CaseConfig& c, uint32_t tag, double rho0, int32_t region,
+                     std::vector<Point>& out, FileConcentrations& conc, const std::string& where) {
   VtuData f;
   try {
     f = read_particle_file(s.file);
   } catch (const IoError& e) {
     throw CaseError(where + ": " + e.what());
+  }
+  for (const auto& sp : c.physics.transport.species) {
+    const VtuArray* a = f.find("C." + sp.name);
+    conc.push_back(a && a->components == 1 ? a->as_double() : std::vector<double>());
   }
   const VtuArray* va = f.find("velocity");
   const std::vector<double> vel = va ? va->as_double() : std::vector<double>();
@@ -103,6 +113,8 @@ void add_file_points(const Shape& s, const CaseConfig& c, uint32_t tag, double r
                         std::to_string(i));
     p.tag = tag;
     p.rho0 = rho0;
+    p.region = region;
+    p.row = static_cast<int32_t>(i);
     out.push_back(p);
   }
 }
@@ -123,55 +135,77 @@ ParticleSet build_particles(const CaseConfig& c) {
   std::vector<Claim> claims;
   std::vector<Point> points;
   std::vector<Point> loose;  // file particles
+  std::vector<FileConcentrations> file_conc(c.fluids.size() + c.walls.size());
   uint32_t order = 0;
   auto claim = [&](int64_t key, const Point& p) {
     claims.push_back({key, (Tag::is_wall(p.tag) ? 0x80000000u : 0u) | order++, static_cast<uint32_t>(points.size())});
     points.push_back(p);
   };
 
-  for (const auto& r : c.fluids) {
+  for (size_t ri = 0; ri < c.fluids.size(); ++ri) {
+    const FluidRegion& r = c.fluids[ri];
     const uint32_t tag = Tag::make(Kind::fluid, static_cast<uint32_t>(r.phase), 0);
     const double rho0 = s.phases[r.phase].rho0;
+    const auto region = static_cast<int32_t>(ri);
     if (r.shape.type == Shape::Type::file) {
-      add_file_points(r.shape, c, tag, rho0, loose, r.where);
+      add_file_points(r.shape, c, tag, rho0, region, loose, file_conc[ri], r.where);
       continue;
     }
     for_lattice_points(L, r.shape, s.dim, [&](int64_t key, const double x[3]) {
-      claim(key, Point{{x[0], x[1], x[2]}, {r.velocity[0], r.velocity[1], r.velocity[2]}, tag, rho0});
+      claim(key, Point{{x[0], x[1], x[2]}, {r.velocity[0], r.velocity[1], r.velocity[2]}, tag, rho0, region});
     });
   }
-  for (const auto& w : c.walls) {
+  for (size_t wi = 0; wi < c.walls.size(); ++wi) {
+    const WallRegion& w = c.walls[wi];
     const uint32_t tag = Tag::make(Kind::wall, static_cast<uint32_t>(w.phase), static_cast<uint32_t>(w.group));
     const double rho0 = s.phases[w.phase].rho0;
+    const auto region = static_cast<int32_t>(c.fluids.size() + wi);
     if (w.shape.type == Shape::Type::file) {
-      add_file_points(w.shape, c, tag, rho0, loose, w.where);
+      add_file_points(w.shape, c, tag, rho0, region, loose, file_conc[region], w.where);
       continue;
     }
     const double skin = c.wall_layers * s.dp;
     for_lattice_points(L, w.shape, s.dim, [&](int64_t key, const double x[3]) {
       if (w.hollow && depth_inside(w.shape, s.dim, x) > skin) return;
-      claim(key, Point{{x[0], x[1], x[2]}, {0, 0, 0}, tag, rho0});
+      claim(key, Point{{x[0], x[1], x[2]}, {0, 0, 0}, tag, rho0, region});
     });
   }
-  std::sort(claims.begin(), claims.end(), [](const Claim& a, const Claim& b) {
-    return a.key != b.key ? a.key < b.key : a.rank < b.rank;
-  });
+  std::sort(claims.begin(), claims.end(),
+            [](const Claim& a, const Claim& b) { return a.key != b.key ? a.key < b.key : a.rank < b.rank; });
 
   ParticleSet ps;
   ps.dim = s.dim;
   const double vol = std::pow(s.dp, s.dim);
+  const size_t ns = s.transport.species.size();
+  ps.conc.resize(ns);
+  const MiscibleLaw<double> law = make_species_params<double>(s).miscible;
   auto add = [&](const Point& p) {
     const double v0[3] = {Tag::is_fluid(p.tag) ? p.v[0] : 0.0, Tag::is_fluid(p.tag) ? p.v[1] : 0.0,
                           Tag::is_fluid(p.tag) ? p.v[2] : 0.0};
-    ps.add(p.x, v0, p.rho0, p.rho0 * vol, p.tag);
+    double ci[kMaxSpecies] = {};
+    const auto& values = p.region < static_cast<int32_t>(c.fluids.size())
+                             ? c.fluids[p.region].concentration
+                             : c.walls[p.region - c.fluids.size()].concentration;
+    for (size_t k = 0; k < ns; ++k) {
+      const auto& from_file = file_conc[p.region];
+      ci[k] = p.row >= 0 && !from_file[k].empty() ? from_file[k][p.row] : k < values.size() ? values[k] : 0.0;
+      ps.conc[k].push_back(ci[k]);
+    }
+    // Miscible fluid starts at the reference density its concentrations give, with its mass.
+    const double rho0 = Tag::is_fluid(p.tag) ? mixed_reference_density(law, p.rho0, ci) : p.rho0;
+    if (!(rho0 > 0))
+      throw CaseError(c.file.string() + ": particle at (" + std::to_string(p.x[0]) + ", " + std::to_string(p.x[1]) +
+                      ") gets a reference density " + std::to_string(rho0) + " from its miscible concentrations");
+    ps.add(p.x, v0, rho0, rho0 * vol, p.tag);
   };
   for (size_t k = 0; k < claims.size(); ++k)
     if (k + 1 == claims.size() || claims[k + 1].key != claims[k].key) add(points[claims[k].point]);
   for (const auto& p : loose) add(p);
 
   if (ps.count(Kind::fluid) == 0)
-    throw CaseError(c.file.string() + ": the [[fluid]] regions contain no particle (regions outside the domain, or "
-                                      "smaller than dp?)");
+    throw CaseError(c.file.string() +
+                    ": the [[fluid]] regions contain no particle (regions outside the domain, or "
+                    "smaller than dp?)");
   return ps;
 }
 

@@ -1,5 +1,6 @@
 #include "case/toml_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace porosph {
@@ -10,6 +11,15 @@ TomlTable::TomlTable(const toml::value& v, std::string path, std::string file)
 }
 
 bool TomlTable::has(const std::string& key) const { return v_->as_table().count(key) != 0; }
+
+bool TomlTable::is_table(const std::string& key) const { return has(key) && v_->as_table().at(key).is_table(); }
+
+std::vector<std::string> TomlTable::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : v_->as_table()) out.push_back(kv.first);
+  std::sort(out.begin(), out.end());  // toml11's tables are unordered: keep messages deterministic
+  return out;
+}
 
 std::string TomlTable::where() const { return file_ + ":" + std::to_string(v_->location().line()); }
 

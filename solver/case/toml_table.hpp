@@ -17,7 +17,9 @@ class TomlTable {
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const;
-  std::string where() const;  // "file:line" of this table
+  bool is_table(const std::string& key) const;  // has(key) and its value is a table
+  std::vector<std::string> keys() const;        // every key of this table, sorted
+  std::string where() const;                    // "file:line" of this table
 
   double number(const std::string& key);  // integers are accepted as numbers; NaN/Inf are refused
   double number_or(const std::string& key, double fallback);

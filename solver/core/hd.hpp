@@ -9,6 +9,14 @@
 #define PSPH_HD_NOINLINE
 #endif
 
+// Fully unrolls a loop of compile-time length, so that small per-particle arrays indexed by its counter
+// stay in registers on the GPU (device pass only: the host compilers unroll such loops on their own).
+#if defined(__CUDA_ARCH__)
+#define PSPH_UNROLL _Pragma("unroll")
+#else
+#define PSPH_UNROLL
+#endif
+
 #if defined(__CUDA_ARCH__)
 #define PSPH_DEVICE_CODE 1
 #else

@@ -7,8 +7,10 @@ namespace porosph {
 
 enum class Kind : uint32_t { fluid = 0, wall = 1 };
 
-constexpr int kMaxPhases = 8;   // fluid phases (and the phase a wall borrows its EOS from)
-constexpr int kMaxGroups = 16;  // wall groups: each has its own prescribed motion
+constexpr int kMaxPhases = 8;      // fluid phases (and the phase a wall borrows its EOS from)
+constexpr int kMaxGroups = 16;     // wall groups: each has its own prescribed motion
+constexpr int kMaxSpecies = 8;     // transported species (concentrations), each its own array
+constexpr int kMaxReactions = 16;  // reactions, decays included (one per decaying species)
 
 struct Tag {
   // bits 0-3 kind, 4-11 phase, 12-19 group

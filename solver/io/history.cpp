@@ -26,7 +26,7 @@ void HistoryWriter::write(const std::vector<double>& values) {
   std::string line;
   char buf[40];
   for (size_t i = 0; i < values.size() && i < ncol_; ++i) {
-    std::snprintf(buf, sizeof buf, "%s%.10g", i ? "," : "", values[i]);
+    std::snprintf(buf, sizeof buf, "%s%.17g", i ? "," : "", values[i]);
     line += buf;
   }
   line += "\n";

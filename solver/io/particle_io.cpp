@@ -1,11 +1,13 @@
 #include "io/particle_io.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
 
 #include "io/io_error.hpp"
 #include "physics/eos.hpp"
+#include "sph/make_species_params.hpp"
 
 namespace porosph {
 
@@ -20,6 +22,8 @@ VtuData particles_to_vtu(const ParticleSet& ps, const PhysicsSetup& setup) {
   std::vector<TaitEos<double>> eos;
   for (const auto& ph : setup.phases)
     eos.push_back(TaitEos<double>::make(ph.rho0, ph.c0, ph.gamma, B, setup.background_pressure));
+  const size_t ns = std::min(setup.transport.species.size(), ps.conc.size());
+  const MiscibleLaw<double> law = make_species_params<double>(setup).miscible;
   for (size_t i = 0; i < n; ++i) {
     for (int d = 0; d < 3; ++d) {
       out.points[3 * i + d] = d < ps.dim ? ps.pos[d][i] : 0.0;
@@ -31,7 +35,17 @@ VtuData particles_to_vtu(const ParticleSet& ps, const PhysicsSetup& setup) {
     phase[i] = static_cast<int32_t>(Tag::phase(t));
     kind[i] = static_cast<int32_t>(Tag::kind(t));
     group[i] = static_cast<int32_t>(Tag::group(t));
-    p[i] = phase[i] < static_cast<int32_t>(eos.size()) ? eos[phase[i]].pressure(rho[i]) : 0.0;
+    if (phase[i] < static_cast<int32_t>(eos.size())) {
+      const TaitEos<double>& e = eos[phase[i]];
+      p[i] = e.pressure(rho[i]);
+      if (law.species && kind[i] == 0) {  // miscible fluid: about its own reference density
+        double ci[kMaxSpecies] = {};
+        for (size_t k = 0; k < ns; ++k) ci[k] = ps.conc[k][i];
+        p[i] = e.pressure(rho[i], mixed_reference_density(law, e.rho0, ci));
+      }
+    } else {
+      p[i] = 0.0;
+    }
     id[i] = ps.id[i];
   }
   out.arrays.push_back(make_vtu_array("velocity", 3, vel));
@@ -42,6 +56,8 @@ VtuData particles_to_vtu(const ParticleSet& ps, const PhysicsSetup& setup) {
   out.arrays.push_back(make_vtu_array("kind", 1, kind));
   out.arrays.push_back(make_vtu_array("group", 1, group));
   out.arrays.push_back(make_vtu_array("id", 1, id));
+  for (size_t k = 0; k < ns; ++k)
+    out.arrays.push_back(make_vtu_array("C." + setup.transport.species[k].name, 1, ps.conc[k]));
   return out;
 }
 

@@ -8,7 +8,8 @@
 
 namespace porosph {
 
-// Output fields: velocity, density, pressure, mass, phase, kind, group, id (vectors padded to 3).
+// Output fields: velocity, density, pressure, mass, phase, kind, group, id (vectors padded to 3), and
+// C.<name> for every species [kg/m^3].
 VtuData particles_to_vtu(const ParticleSet& ps, const PhysicsSetup& setup);
 
 // Positions and optional arrays of a particle file: .vtu (any PoroSPH or meshing output) or .csv with a

@@ -32,6 +32,10 @@ struct TaitEos {
     return pow_of(x, gamma);
   }
   PSPH_HD Real pressure(Real rho) const { return B * (ratio_pow_gamma(rho * inv_rho0) - Real(1)) + background; }
+  // The same about a particle's own reference density (miscible fluids, physics/miscibility.hpp).
+  PSPH_HD Real pressure(Real rho, Real rho0_particle) const {
+    return B * (ratio_pow_gamma(rho / rho0_particle) - Real(1)) + background;
+  }
 
   // Inverse of pressure(); pressures below the EOS floor (-B) are clamped just above it.
   PSPH_HD Real density(Real p) const {

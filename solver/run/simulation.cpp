@@ -10,6 +10,7 @@
 #include "case/particle_builder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/history.hpp"
+#include "io/line_probe.hpp"
 #include "io/particle_io.hpp"
 #include "io/pvd.hpp"
 #include "run/async_output.hpp"
@@ -46,6 +47,26 @@ std::string describe_bad_particle(const ParticleSet& ps, uint32_t id) {
   return buf;
 }
 
+// Upper bounds of the concentrations for the reaction time-step limit: a species that no reaction
+// produces never exceeds its initial maximum (diffusion obeys a maximum principle and reactions only
+// consume it); one that is produced is bounded here by the largest initial total of all species.
+std::vector<double> concentration_bounds(const ParticleSet& ps, const TransportSetup& tr) {
+  const size_t ns = tr.species.size();
+  std::vector<double> cmax(ns, 0.0);
+  double total_max = 0;
+  for (size_t i = 0; i < ps.size(); ++i) {
+    double total = 0;
+    for (size_t k = 0; k < ns; ++k) {
+      cmax[k] = std::max(cmax[k], ps.conc[k][i]);
+      total += ps.conc[k][i];
+    }
+    total_max = std::max(total_max, total);
+  }
+  for (const auto& r : tr.all_reactions())
+    for (int p : r.products) cmax[p] = total_max;
+  return cmax;
+}
+
 }  // namespace
 
 RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
@@ -79,7 +100,11 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   std::vector<std::string> cols{"time", "step", "dt", "kinetic_energy"};
   for (const auto& p : phys.phases) cols.push_back("mass_" + p.name);
   for (int d = 0; d < phys.dim; ++d) cols.push_back(std::string("momentum_") + "xyz"[d]);
+  for (const auto& sp : phys.transport.species) cols.push_back("species_" + sp.name);
   HistoryWriter history(sum.output_dir / "history.csv", cols);
+  std::vector<std::unique_ptr<LineProbeWriter>> lines;
+  for (const auto& lp : cfg.lines)
+    lines.push_back(std::make_unique<LineProbeWriter>(sum.output_dir / ("line_" + lp.name + ".csv"), lp, phys));
 
   const std::vector<double> schedule = output_schedule(cfg.time);
   size_t next_out = 0;
@@ -95,14 +120,26 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     writer.submit([&, t, file = std::string(name)] {
       write_vtu(sum.output_dir / file, particles_to_vtu(snapshot, phys));
       pvd.add(t, file);
+      for (auto& l : lines) l->write(snapshot, t);
     });
   };
+  const size_t n_species = phys.transport.species.size();
+  // Returns false when a species total is not finite (the concentrations blew up).
   auto write_history = [&](double t, uint64_t step, double dt) {
     const Totals tot = backend->totals();
     std::vector<double> row{t, static_cast<double>(step), dt, tot.kinetic};
     for (size_t p = 0; p < phys.phases.size(); ++p) row.push_back(tot.mass[p]);
     for (int d = 0; d < phys.dim; ++d) row.push_back(tot.momentum[d]);
+    bool finite = true;
+    if (n_species) {
+      const SpeciesTotals sp = backend->species_totals();
+      for (size_t k = 0; k < n_species; ++k) {
+        row.push_back(sp.amount[k]);
+        finite = finite && std::isfinite(sp.amount[k]);
+      }
+    }
     history.write(row);
+    return finite;
   };
   auto fail = [&](const std::string& what, double t, uint64_t step, uint32_t bad_id) {
     // Keep what is written; add the state at failure for inspection.
@@ -131,12 +168,14 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   write_history(0.0, 0, 0.0);
 
   const double h = phys.h, c_max = phys.max_c0(), nu_max = phys.laminar ? phys.max_nu() : 0.0;
+  const double D_max = phys.transport.max_D();
+  const double rate_max = phys.transport.rate_bound(concentration_bounds(ps, phys.transport));
   double dt_first = 0;
   Progress progress(cfg.time.end, opt.quiet);
   while (next_out < schedule.size()) {
-    double dt = cfg.time.dt_fixed > 0
-                    ? cfg.time.dt_fixed
-                    : stable_timestep(cfg.time.limits, h, c_max, std::sqrt(st.v_max2), std::sqrt(st.a_max2), nu_max);
+    double dt = cfg.time.dt_fixed > 0 ? cfg.time.dt_fixed
+                                      : stable_timestep(cfg.time.limits, h, c_max, std::sqrt(st.v_max2),
+                                                        std::sqrt(st.a_max2), nu_max, D_max, rate_max);
     if (!(dt > 0) || !std::isfinite(dt)) fail("the time step is not a positive number", t, step, st.first_bad_id);
     if (dt_first == 0) dt_first = dt;
     if (dt < 1e-6 * dt_first) fail("the time step collapsed (dt = " + std::to_string(dt) + ")", t, step, 0xFFFFFFFFu);
@@ -159,7 +198,9 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
       write_output(t);
       ++next_out;
     }
-    if (hit || step % static_cast<uint64_t>(cfg.time.history_every) == 0) write_history(t, step, dt);
+    if ((hit || step % static_cast<uint64_t>(cfg.time.history_every) == 0) && !write_history(t, step, dt))
+      fail("a species concentration became NaN or Inf (try a smaller dt, diffusion_factor or reaction_factor)", t, step,
+           0xFFFFFFFFu);
     progress.update(t, step, dt, sum.particles, hit && next_out == schedule.size());
   }
   progress.finish();

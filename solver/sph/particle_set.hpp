@@ -12,6 +12,7 @@ struct ParticleSet {
   std::vector<double> pos[3], vel[3];
   std::vector<double> rho, mass;
   std::vector<uint32_t> tag, id;
+  std::vector<std::vector<double>> conc;  // per species, per particle [kg/m^3] (empty without species)
 
   size_t size() const { return rho.size(); }
 

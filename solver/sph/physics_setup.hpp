@@ -10,6 +10,7 @@
 #include "physics/density_diffusion.hpp"
 #include "physics/momentum.hpp"
 #include "physics/timestep.hpp"
+#include "sph/species_setup.hpp"
 
 namespace porosph {
 
@@ -21,6 +22,7 @@ struct PhaseSetup {
 struct WallGroupSetup {
   std::string name;
   double velocity[3] = {0, 0, 0};
+  uint32_t fixed_species = 0;  // bit s: the group holds species s at its particles' values (else zero flux)
 };
 
 enum class Integrator {
@@ -51,6 +53,8 @@ struct PhysicsSetup {
   Integrator integrator = Integrator::symplectic;
   int verlet_reset = 40;
 
+  TransportSetup transport;  // species, decay chains, reactions, miscibility
+
   double support() const { return 2.0 * h; }
   double eta2() const { return 0.01 * h * h; }
   // With shared_B every phase gets the largest c0^2 rho0 / gamma; its sound speed follows from it.
@@ -59,9 +63,16 @@ struct PhysicsSetup {
     for (const auto& p : phases) B = std::max(B, p.c0 * p.c0 * p.rho0 / p.gamma);
     return B;
   }
+  // The largest sound speed sqrt(gamma B / rho0): a miscible species lighter than its phase lowers rho0.
   double max_c0() const {
     double c = 0;
-    for (const auto& p : phases) c = std::max(c, use_shared_B ? std::sqrt(p.gamma * shared_B() / p.rho0) : p.c0);
+    for (const auto& p : phases) {
+      const double B = use_shared_B ? shared_B() : p.c0 * p.c0 * p.rho0 / p.gamma;
+      double rho_min = p.rho0;
+      for (const auto& s : transport.species)
+        if (s.density > 0) rho_min = std::min(rho_min, s.density);
+      c = std::max(c, !use_shared_B && rho_min == p.rho0 ? p.c0 : std::sqrt(p.gamma * B / rho_min));
+    }
     return c;
   }
   double max_nu() const {

@@ -39,13 +39,25 @@ struct Totals {
   }
 };
 
+// Species amounts sum_i V0_i C_s,i over fluid particles (V0 = m/rho0: physics/diffusion.hpp), for history.csv.
+struct SpeciesTotals {
+  double amount[kMaxSpecies] = {};
+
+  PSPH_HD static SpeciesTotals combine(const SpeciesTotals& a, const SpeciesTotals& b) {
+    SpeciesTotals r;
+    for (int s = 0; s < kMaxSpecies; ++s) r.amount[s] = a.amount[s] + b.amount[s];
+    return r;
+  }
+};
+
 // Wall-clock seconds spent per stage of the step, accumulated when timing is on (benchmarks).
 struct StageTimes {
-  enum Stage { neighbours = 0, continuity, walls, momentum, integrate, reductions, count };
+  enum Stage { neighbours = 0, continuity, walls, momentum, integrate, reductions, species, count };
   double seconds[count] = {};
   uint64_t steps = 0;
   static const char* name(int s) {
-    static const char* n[count] = {"neighbours", "continuity", "walls", "momentum", "integrate", "reductions"};
+    static const char* n[count] = {"neighbours", "continuity", "walls",  "momentum",
+                                   "integrate",  "reductions", "species"};
     return n[s];
   }
 };
@@ -55,6 +67,11 @@ struct CombineStats {
 };
 struct CombineTotals {
   PSPH_HD Totals operator()(const Totals& a, const Totals& b) const { return Totals::combine(a, b); }
+};
+struct CombineSpeciesTotals {
+  PSPH_HD SpeciesTotals operator()(const SpeciesTotals& a, const SpeciesTotals& b) const {
+    return SpeciesTotals::combine(a, b);
+  }
 };
 
 }  // namespace porosph

@@ -11,6 +11,7 @@
 #include "sph/particle_set.hpp"
 #include "sph/passes.hpp"
 #include "sph/reductions.hpp"
+#include "sph/species_state.hpp"
 #include "sph/wall_pass.hpp"
 
 namespace porosph {
@@ -22,8 +23,14 @@ class Stepper {
   using Buf = typename Exec::template Buffer<T>;
 
   Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params,
-          Integrator integrator = Integrator::symplectic, int verlet_reset = 40)
-      : exec_(exec), grid_(grid), params_(params), integrator_(integrator), verlet_reset_(verlet_reset) {}
+          Integrator integrator = Integrator::symplectic, int verlet_reset = 40,
+          const SpeciesParams<Real>& species = SpeciesParams<Real>{})
+      : exec_(exec),
+        grid_(grid),
+        params_(params),
+        integrator_(integrator),
+        verlet_reset_(verlet_reset),
+        species_(exec, species) {}
 
   void set_params(const SphParams<D, Real>& params) { params_ = params; }
   const SphParams<D, Real>& params() const { return params_; }
@@ -79,6 +86,7 @@ class Stepper {
       rho_prev_ = exec_.template alloc<Real>(n_);
       up_real(rho_prev_, ps.rho);
     }
+    species_.upload(ps, params_);
     verlet_count_ = 0;
     rebuild();
   }
@@ -89,6 +97,8 @@ class Stepper {
   StepStats step_verlet(double dt) {
     const auto v = view();
     lap();
+    species_.step(v, params_, dt, rho_prev_.data());
+    lap(StageTimes::species);
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
     exec_.for_each(n_, FusedPass<D, Real>{v, params_});
@@ -104,6 +114,8 @@ class Stepper {
   StepStats step_symplectic(double dt) {
     const auto v = view();
     lap();
+    species_.step(v, params_, dt, nullptr);
+    lap(StageTimes::species);
     exec_.for_each(n_, ContinuityPass<D, Real>{v, params_});
     lap(StageTimes::continuity);
     exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
@@ -132,6 +144,7 @@ class Stepper {
 
   StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view()}, CombineStats{}); }
   Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
+  SpeciesTotals species_totals() { return species_.totals(view(), params_); }
 
   // Copies the state back in id order.
   void download(ParticleSet& ps) {
@@ -184,6 +197,7 @@ class Stepper {
       ps.tag[id[i]] = tag[i];
       ps.id[i] = i;
     }
+    species_.download(ps, id);
   }
 
   ParticleView<D, Real> view() {
@@ -200,6 +214,7 @@ class Stepper {
     v.pressure = pressure_.data();
     v.drho = drho_.data();
     v.mass = mass_.data();
+    v.rho0 = species_.rho0();
     v.tag = tag_.data();
     v.key = key_.data();
     v.id = id_.data();
@@ -227,6 +242,7 @@ class Stepper {
     }
     permute(tag_, tmp_u_);
     permute(id_, tmp_u_);
+    species_.permute([&](Buf<Real>& a) { permute(a, tmp_r_); });
   }
 
   // Cell-relative storage: the host bins the initial positions (double) into cell keys and offsets.
@@ -274,6 +290,7 @@ class Stepper {
   Buf<double> tmp_d_;
   Buf<Real> tmp_r_;
   Buf<uint32_t> tmp_u_;
+  SpeciesState<D, Real, Exec> species_;
   bool timing_ = false;
   StageTimes times_;
   std::chrono::steady_clock::time_point last_;

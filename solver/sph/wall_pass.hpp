@@ -9,6 +9,13 @@
 
 namespace porosph {
 
+// EOS pressure of fluid particle i, about its own reference density when miscibility gives it one.
+template <int D, class Real>
+PSPH_HD Real fluid_pressure(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag) {
+  const TaitEos<Real>& eos = s.phase[Tag::phase(tag)].eos;
+  return p.rho0 ? eos.pressure(p.rho[i], p.rho0[i]) : eos.pressure(p.rho[i]);
+}
+
 template <int D, class Real>
 struct WallPassFunctor {
   ParticleView<D, Real> p;
@@ -17,7 +24,7 @@ struct WallPassFunctor {
   PSPH_HD void operator()(uint32_t i) const {
     const uint32_t ti = p.tag[i];
     if (Tag::is_fluid(ti)) {
-      p.pressure[i] = s.phase[Tag::phase(ti)].eos.pressure(p.rho[i]);
+      p.pressure[i] = fluid_pressure(p, s, i, ti);
       return;
     }
     if (p.key[i] == p.grid.lost_key()) return;
@@ -29,9 +36,8 @@ struct WallPassFunctor {
                                 const uint32_t tj = p.tag[j];
                                 if (!Tag::is_fluid(tj)) return;
                                 const Real w = s.kernel.w(r2);
-                                const Real rho_j = p.rho[j];
-                                const Real p_j = s.phase[Tag::phase(tj)].eos.pressure(rho_j);
-                                sums.add(w, p_j, ParticleView<D, Real>::load(p.vel, j), rho_j, rij);
+                                sums.add(w, fluid_pressure(p, s, j, tj), ParticleView<D, Real>::load(p.vel, j),
+                                         p.rho[j], rij);
                               });
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;

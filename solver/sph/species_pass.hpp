@@ -1,0 +1,125 @@
+#pragma once
+// The species equation (PHYSICS.md §4) for every particle: diffusion from the neighbour sweep
+// (physics/diffusion.hpp) plus the reactions and decays of the particle (physics/reactions.hpp),
+//   dC_s,i/dt = F_s,i(C) = (V_i / V0_i) sum_j V_j D_ij (C_s,i - C_s,j) (r_ij . grad_i W_ij)/max(r^2, eta^2) + R_s(C_i)
+// Advection is the particles' own motion (Lagrangian frame), so there is no convective term.
+//
+// Time integration: the seed's trapezoidal ("Verlet") rule C(t+dt) = C(t) + dt/2 {dC/dt(t) + dC/dt(t+dt)},
+// with dC/dt(t+dt) taken at the Euler predictor (Heun's method), in two stages over the same neighbours:
+//   stage 1: C*      = C^n + dt F(C^n)                    in = C^n, out = C*,  keep = 0
+//   stage 2: C^{n+1} = (C^n + C* + dt F(C*)) / 2          in = C*,  out = C^n, keep = 1/2
+// Each stage reads its input of the neighbours and writes only its own particle's output. Both F are
+// conservative, so sum_i V0_i C_i is conserved by the step. Walls have F = 0: they keep their value, which
+// the fluid sees only for the species their group holds fixed (else the pair is skipped: zero flux).
+#include "neighbours/neighbour_loop.hpp"
+#include "physics/reactions.hpp"
+#include "sph/particle_view.hpp"
+#include "sph/species_params.hpp"
+#include "sph/sph_params.hpp"
+#include "sph/step_stats.hpp"
+
+namespace porosph {
+
+// The reference density of fluid particle i (its own with miscibility, else its phase's).
+template <int D, class Real>
+PSPH_HD Real reference_density(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag) {
+  return p.rho0 ? p.rho0[i] : s.phase[Tag::phase(tag)].eos.rho0;
+}
+
+template <int D, class Real>
+struct SpeciesStage {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+  SpeciesParams<Real> sp;
+  Real* in[kMaxSpecies];
+  Real* out[kMaxSpecies];
+  Real dt, keep;  // out = keep out + (1 - keep) (in + dt F(in))
+
+  PSPH_HD void operator()(uint32_t i) const {
+    using V = Vec<Real, D>;
+    const int n = sp.n;
+    const uint32_t ti = p.tag[i];
+    Real c[kMaxSpecies], rate[kMaxSpecies];
+    PSPH_UNROLL
+    for (int k = 0; k < kMaxSpecies; ++k) {
+      c[k] = k < n ? in[k][i] : Real(0);
+      rate[k] = Real(0);
+    }
+    if (Tag::is_fluid(ti) && p.key[i] != p.grid.lost_key()) {
+      const uint32_t ph_i = Tag::phase(ti);
+      const V ri = ParticleView<D, Real>::load(p.rel, i);
+      for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
+                                [&](uint32_t j, const V&, Real r2) {
+                                  const uint32_t tj = read_only(p.tag + j);
+                                  const bool wall = !Tag::is_fluid(tj);
+                                  const uint32_t fixed = wall ? sp.wall_fixed[Tag::group(tj)] : ~0u;
+                                  if (!fixed) return;  // zero flux through this wall
+                                  const Real g = diffusion_pair_geometry(read_only(p.mass + j) / read_only(p.rho + j),
+                                                                         r2 * s.kernel.f(r2), r2, s.eta2);
+                                  const uint32_t ph_j = Tag::phase(tj);
+                                  PSPH_UNROLL
+                                  for (int k = 0; k < kMaxSpecies; ++k) {
+                                    if (k >= n || !((fixed >> k) & 1u)) continue;
+                                    const Real d_i = sp.D[k][ph_i];
+                                    // a fixed-value wall takes the fluid's diffusivity
+                                    const Real d_ij = pair_diffusivity(sp.average, d_i, wall ? d_i : sp.D[k][ph_j]);
+                                    rate[k] += diffusion_pair(d_ij, g, c[k], read_only(in[k] + j));
+                                  }
+                                });
+      const Real vol_ratio = reference_density(p, s, i, ti) / p.rho[i];  // V_i / V0_i
+      PSPH_UNROLL
+      for (int k = 0; k < kMaxSpecies; ++k) rate[k] *= vol_ratio;
+      for (int r = 0; r < sp.n_reactions; ++r)
+        add_reaction(sp.reaction[r].k, sp.reaction[r].reactants, sp.reaction[r].products, c, rate);
+    }
+    const Real fresh = Real(1) - keep;
+    PSPH_UNROLL
+    for (int k = 0; k < kMaxSpecies; ++k)
+      if (k < n) out[k][i] = keep * out[k][i] + fresh * (c[k] + dt * rate[k]);
+  }
+};
+
+// After the species step: the reference density, mass and density of miscible fluid particles follow
+// their concentrations (physics/miscibility.hpp).
+template <int D, class Real>
+struct MiscibleUpdate {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+  SpeciesParams<Real> sp;
+  Real* c[kMaxSpecies];  // the species arrays
+  Real* rho_prev;        // Verlet's second density level (null with the symplectic integrator)
+
+  PSPH_HD void operator()(uint32_t i) const {
+    const uint32_t ti = p.tag[i];
+    if (!Tag::is_fluid(ti)) return;
+    Real ci[kMaxSpecies];
+    PSPH_UNROLL
+    for (int k = 0; k < kMaxSpecies; ++k) ci[k] = k < sp.n ? c[k][i] : Real(0);
+    const Real rho0 = mixed_reference_density(sp.miscible, s.phase[Tag::phase(ti)].eos.rho0, ci);
+    const Real ratio = rho0 / p.rho0[i];
+    p.rho0[i] = rho0;
+    p.mass[i] *= ratio;
+    p.rho[i] *= ratio;
+    if (rho_prev) rho_prev[i] *= ratio;
+  }
+};
+
+// Per-particle contributions to the species totals sum_i V0_i C_s,i over fluid particles.
+template <int D, class Real>
+struct SpeciesTotalsFunctor {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+  int n;
+  Real* c[kMaxSpecies];
+
+  PSPH_HD SpeciesTotals operator()(uint32_t i) const {
+    SpeciesTotals t;
+    const uint32_t ti = p.tag[i];
+    if (!Tag::is_fluid(ti)) return t;
+    const double v0 = static_cast<double>(p.mass[i]) / static_cast<double>(reference_density(p, s, i, ti));
+    for (int k = 0; k < n; ++k) t.amount[k] = v0 * static_cast<double>(c[k][i]);
+    return t;
+  }
+};
+
+}  // namespace porosph

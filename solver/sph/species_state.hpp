@@ -1,0 +1,96 @@
+#pragma once
+// The species arrays of a Stepper (one per species, allocated only when the case has species) and the
+// species part of a time step (sph/species_pass.hpp), on any Exec.
+#include <vector>
+
+#include "sph/particle_set.hpp"
+#include "sph/species_pass.hpp"
+
+namespace porosph {
+
+template <int D, class Real, class Exec>
+class SpeciesState {
+ public:
+  template <class T>
+  using Buf = typename Exec::template Buffer<T>;
+
+  SpeciesState(Exec& exec, const SpeciesParams<Real>& sp) : exec_(exec), sp_(sp) {}
+
+  bool active() const { return sp_.n > 0; }
+  bool miscible() const { return sp_.miscible.species != 0; }
+  // Per-particle reference density (miscible cases), else null.
+  Real* rho0() { return miscible() ? rho0_.data() : nullptr; }
+
+  // Concentrations of ps (and the reference densities they give) in the order of ps.
+  void upload(const ParticleSet& ps, const SphParams<D, Real>& s) {
+    if (!active()) return;
+    const size_t n = ps.size();
+    std::vector<Real> tmp(n);
+    for (int k = 0; k < sp_.n; ++k) {
+      c_[k] = exec_.template alloc<Real>(n);
+      stage_[k] = exec_.template alloc<Real>(n);
+      for (size_t i = 0; i < n; ++i) tmp[i] = static_cast<Real>(ps.conc[k][i]);
+      exec_.upload(c_[k], tmp.data(), n);
+    }
+    if (!miscible()) return;
+    rho0_ = exec_.template alloc<Real>(n);
+    for (size_t i = 0; i < n; ++i) {
+      Real ci[kMaxSpecies] = {};
+      for (int k = 0; k < sp_.n; ++k) ci[k] = static_cast<Real>(ps.conc[k][i]);
+      const Real rho_ph = s.phase[Tag::phase(ps.tag[i])].eos.rho0;
+      tmp[i] = Tag::is_fluid(ps.tag[i]) ? mixed_reference_density(sp_.miscible, rho_ph, ci) : rho_ph;
+    }
+    exec_.upload(rho0_, tmp.data(), n);
+  }
+
+  // Applies permute(buffer) to every array that follows the particles.
+  template <class Permute>
+  void permute(Permute&& permute) {
+    if (!active()) return;
+    for (int k = 0; k < sp_.n; ++k) permute(c_[k]);
+    if (miscible()) permute(rho0_);
+  }
+
+  // Advances the concentrations by dt at the current positions (two stages), then the miscible masses.
+  void step(const ParticleView<D, Real>& v, const SphParams<D, Real>& s, double dt, Real* rho_prev) {
+    if (!active()) return;
+    SpeciesStage<D, Real> stage{v, s, sp_, {}, {}, static_cast<Real>(dt), Real(0)};
+    for (int k = 0; k < sp_.n; ++k) {
+      stage.in[k] = c_[k].data();
+      stage.out[k] = stage_[k].data();
+    }
+    exec_.for_each(v.n, stage);
+    for (int k = 0; k < sp_.n; ++k) std::swap(stage.in[k], stage.out[k]);
+    stage.keep = Real(0.5);
+    exec_.for_each(v.n, stage);
+    if (!miscible()) return;
+    MiscibleUpdate<D, Real> up{v, s, sp_, {}, rho_prev};
+    for (int k = 0; k < sp_.n; ++k) up.c[k] = c_[k].data();
+    exec_.for_each(v.n, up);
+  }
+
+  SpeciesTotals totals(const ParticleView<D, Real>& v, const SphParams<D, Real>& s) {
+    if (!active()) return SpeciesTotals{};
+    SpeciesTotalsFunctor<D, Real> f{v, s, sp_.n, {}};
+    for (int k = 0; k < sp_.n; ++k) f.c[k] = c_[k].data();
+    return exec_.reduce(v.n, SpeciesTotals{}, f, CombineSpeciesTotals{});
+  }
+
+  // Concentrations into ps.conc in id order (id[i]: the id of the particle stored at i).
+  void download(ParticleSet& ps, const std::vector<uint32_t>& id) {
+    const size_t n = id.size();
+    ps.conc.assign(static_cast<size_t>(sp_.n), std::vector<double>(n, 0.0));
+    std::vector<Real> buf(n);
+    for (int k = 0; k < sp_.n; ++k) {
+      exec_.download(buf.data(), c_[k], n);
+      for (size_t i = 0; i < n; ++i) ps.conc[k][id[i]] = static_cast<double>(buf[i]);
+    }
+  }
+
+ private:
+  Exec& exec_;
+  SpeciesParams<Real> sp_;
+  Buf<Real> c_[kMaxSpecies], stage_[kMaxSpecies], rho0_;
+};
+
+}  // namespace porosph
