@@ -283,19 +283,23 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
           ph.groups.push_back(gs);
           g = static_cast<int>(ph.groups.size()) - 1;
           ph.groups[g].fixed_species = fixed;
+          ph.groups[g].fixed_value = r.concentration;
         } else {
           if (has_velocity)
             for (int d = 0; d < ph.dim; ++d)
               if (ph.groups[g].velocity[d] != velocity[d])
                 wt.fail("velocity", "differs from the velocity of group '" + group + "' given earlier");
-          if (fixed != ph.groups[g].fixed_species)
-            wt.fail_table("entries of wall group '" + group + "' must hold the same species fixed (concentration)");
+          if (fixed != ph.groups[g].fixed_species || r.concentration != ph.groups[g].fixed_value)
+            wt.fail_table("entries of wall group '" + group + "' must hold the same concentration");
         }
         wt.finish();
         r.group = g;
         c.walls.push_back(r);
       }
-    if (ph.groups.empty()) ph.groups.push_back(WallGroupSetup{"none", {0, 0, 0}});
+    if (ph.groups.empty()) {
+      ph.groups.emplace_back();
+      ph.groups.back().name = "none";
+    }
 
     auto tt = top.table("time");
     c.time.end = tt.number("end");

@@ -40,8 +40,11 @@ SpeciesParams<Real> make_species_params(const PhysicsSetup& s) {
     p.reaction[r].products = species_mask(reactions[r].products);
     p.reaction[r].k = static_cast<Real>(reactions[r].k);
   }
-  for (size_t g = 0; g < s.groups.size() && g < static_cast<size_t>(kMaxGroups); ++g)
+  for (size_t g = 0; g < s.groups.size() && g < static_cast<size_t>(kMaxGroups); ++g) {
     p.wall_fixed[g] = s.groups[g].fixed_species;
+    for (size_t k = 0; k < s.groups[g].fixed_value.size() && k < static_cast<size_t>(kMaxSpecies); ++k)
+      p.wall_value[g][k] = static_cast<Real>(s.groups[g].fixed_value[k]);
+  }
   return p;
 }
 

@@ -22,7 +22,8 @@ struct PhaseSetup {
 struct WallGroupSetup {
   std::string name;
   double velocity[3] = {0, 0, 0};
-  uint32_t fixed_species = 0;  // bit s: the group holds species s at its particles' values (else zero flux)
+  uint32_t fixed_species = 0;       // bit s: the group holds species s at a value (else zero flux)
+  std::vector<double> fixed_value;  // that value per species
 };
 
 enum class Integrator {

@@ -21,7 +21,8 @@ struct SpeciesParams {
   int n_reactions;                  // the case's reactions and one per decaying species
   ReactionParams<Real> reaction[kMaxReactions];
   MiscibleLaw<Real> miscible;       // species that drive the reference density and mass
-  uint32_t wall_fixed[kMaxGroups];  // per wall group, bit s: species s held at the wall's value (else zero flux)
+  uint32_t wall_fixed[kMaxGroups];  // per wall group, bit s: species s held at a value (else zero flux)
+  Real wall_value[kMaxGroups][kMaxSpecies];  // that value
 };
 
 }  // namespace porosph

@@ -9,8 +9,12 @@
 //   stage 1: C*      = C^n + dt F(C^n)                    in = C^n, out = C*,  keep = 0
 //   stage 2: C^{n+1} = (C^n + C* + dt F(C*)) / 2          in = C*,  out = C^n, keep = 1/2
 // Each stage reads its input of the neighbours and writes only its own particle's output. Both F are
-// conservative, so sum_i V0_i C_i is conserved by the step. Walls have F = 0: they keep their value, which
-// the fluid sees only for the species their group holds fixed (else the pair is skipped: zero flux).
+// conservative, so sum_i V0_i C_i is conserved by the step.
+//
+// Walls: a fluid-wall pair is skipped (zero flux) unless the wall's group holds the species at a value
+// C_w. Then, before each stage, the wall particle takes the ghost value 2 C_w - C~ with C~ the Shepard
+// average of the fluid around it (SpeciesWallGhost), as Adami et al. 2012 mirror the velocity for no-slip,
+// which puts C = C_w on the wall surface; after the step it shows C_w again.
 #include "neighbours/neighbour_loop.hpp"
 #include "physics/reactions.hpp"
 #include "sph/particle_view.hpp"
@@ -34,6 +38,7 @@ struct SpeciesStage {
   Real* in[kMaxSpecies];
   Real* out[kMaxSpecies];
   Real dt, keep;  // out = keep out + (1 - keep) (in + dt F(in))
+  bool last;      // the final stage: walls get their held values back
 
   PSPH_HD void operator()(uint32_t i) const {
     using V = Vec<Real, D>;
@@ -73,9 +78,49 @@ struct SpeciesStage {
         add_reaction(sp.reaction[r].k, sp.reaction[r].reactants, sp.reaction[r].products, c, rate);
     }
     const Real fresh = Real(1) - keep;
+    const uint32_t held = Tag::is_wall(ti) && last ? sp.wall_fixed[Tag::group(ti)] : 0u;
     PSPH_UNROLL
-    for (int k = 0; k < kMaxSpecies; ++k)
-      if (k < n) out[k][i] = keep * out[k][i] + fresh * (c[k] + dt * rate[k]);
+    for (int k = 0; k < kMaxSpecies; ++k) {
+      if (k >= n) continue;
+      out[k][i] =
+          (held >> k) & 1u ? sp.wall_value[Tag::group(ti)][k] : keep * out[k][i] + fresh * (c[k] + dt * rate[k]);
+    }
+  }
+};
+
+// Ghost values of the held species on wall particles, from the fluid state c (read) into c (walls only).
+template <int D, class Real>
+struct SpeciesWallGhost {
+  ParticleView<D, Real> p;
+  SphParams<D, Real> s;
+  SpeciesParams<Real> sp;
+  Real* c[kMaxSpecies];
+
+  PSPH_HD void operator()(uint32_t i) const {
+    using V = Vec<Real, D>;
+    const uint32_t ti = p.tag[i];
+    if (Tag::is_fluid(ti) || p.key[i] == p.grid.lost_key()) return;
+    const uint32_t held = sp.wall_fixed[Tag::group(ti)];
+    if (!held) return;
+    Real sum_w = Real(0), sum_cw[kMaxSpecies];
+    PSPH_UNROLL
+    for (int k = 0; k < kMaxSpecies; ++k) sum_cw[k] = Real(0);
+    const V ri = ParticleView<D, Real>::load(p.rel, i);
+    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
+                              [&](uint32_t j, const V&, Real r2) {
+                                if (!Tag::is_fluid(p.tag[j])) return;
+                                const Real w = s.kernel.w(r2);
+                                sum_w += w;
+                                PSPH_UNROLL
+                                for (int k = 0; k < kMaxSpecies; ++k)
+                                  if ((held >> k) & 1u) sum_cw[k] += w * c[k][j];
+                              });
+    PSPH_UNROLL
+    for (int k = 0; k < kMaxSpecies; ++k) {
+      if (!((held >> k) & 1u)) continue;
+      const Real c_w = sp.wall_value[Tag::group(ti)][k];
+      c[k][i] = sum_w > Real(0) ? Real(2) * c_w - sum_cw[k] / sum_w : c_w;
+    }
   }
 };
 

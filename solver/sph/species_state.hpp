@@ -14,7 +14,9 @@ class SpeciesState {
   template <class T>
   using Buf = typename Exec::template Buffer<T>;
 
-  SpeciesState(Exec& exec, const SpeciesParams<Real>& sp) : exec_(exec), sp_(sp) {}
+  SpeciesState(Exec& exec, const SpeciesParams<Real>& sp) : exec_(exec), sp_(sp) {
+    for (int g = 0; g < kMaxGroups; ++g) held_ = held_ || sp.wall_fixed[g] != 0;
+  }
 
   bool active() const { return sp_.n > 0; }
   bool miscible() const { return sp_.miscible.species != 0; }
@@ -54,14 +56,17 @@ class SpeciesState {
   // Advances the concentrations by dt at the current positions (two stages), then the miscible masses.
   void step(const ParticleView<D, Real>& v, const SphParams<D, Real>& s, double dt, Real* rho_prev) {
     if (!active()) return;
-    SpeciesStage<D, Real> stage{v, s, sp_, {}, {}, static_cast<Real>(dt), Real(0)};
+    SpeciesStage<D, Real> stage{v, s, sp_, {}, {}, static_cast<Real>(dt), Real(0), false};
     for (int k = 0; k < sp_.n; ++k) {
       stage.in[k] = c_[k].data();
       stage.out[k] = stage_[k].data();
     }
+    ghosts(v, s, stage.in);
     exec_.for_each(v.n, stage);
     for (int k = 0; k < sp_.n; ++k) std::swap(stage.in[k], stage.out[k]);
     stage.keep = Real(0.5);
+    stage.last = true;
+    ghosts(v, s, stage.in);
     exec_.for_each(v.n, stage);
     if (!miscible()) return;
     MiscibleUpdate<D, Real> up{v, s, sp_, {}, rho_prev};
@@ -88,8 +93,17 @@ class SpeciesState {
   }
 
  private:
+  // Wall ghost values of the held species in the arrays a stage reads (only if some wall holds one).
+  void ghosts(const ParticleView<D, Real>& v, const SphParams<D, Real>& s, Real* const (&arrays)[kMaxSpecies]) {
+    if (!held_) return;
+    SpeciesWallGhost<D, Real> g{v, s, sp_, {}};
+    for (int k = 0; k < sp_.n; ++k) g.c[k] = arrays[k];
+    exec_.for_each(v.n, g);
+  }
+
   Exec& exec_;
   SpeciesParams<Real> sp_;
+  bool held_ = false;
   Buf<Real> c_[kMaxSpecies], stage_[kMaxSpecies], rho0_;
 };
 

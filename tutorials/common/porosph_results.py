@@ -32,3 +32,23 @@ class Frame:
 
 def relative_l2(values, reference):
     return float(np.sqrt(np.sum((values - reference) ** 2) / np.sum(reference ** 2)))
+
+
+def history(out_dir):
+    """history.csv as a dict of numpy columns."""
+    return read_csv_columns(os.path.join(out_dir, "history.csv"))
+
+
+def read_csv_columns(path):
+    data = np.genfromtxt(path, delimiter=",", names=True, dtype=float, deletechars="")
+    return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
+
+
+def line_probe(out_dir, name):
+    """A [[output.line]] probe as {time: {column: values}}, one entry per output time."""
+    cols = read_csv_columns(os.path.join(out_dir, f"line_{name}.csv"))
+    out = {}
+    for t in np.unique(cols["time"]):
+        sel = cols["time"] == t
+        out[float(t)] = {k: v[sel] for k, v in cols.items()}
+    return out
