@@ -17,7 +17,7 @@ struct ParticleView {
   Real* pressure;  // from the wall pass: EOS of the fluid, Adami pressure of walls
   Real* drho;      // drho/dt from the last interaction pass
   Real* mass;
-  Real* rho0;     // per-particle reference density when a species is miscible, else null (phase rho0)
+  Real* ref_volume;  // V0 = m/rho0, constant per particle, when a species is miscible (else null: phase rho0)
   uint32_t* tag;  // Tag: kind, phase, group
   uint32_t* key;  // cell key (sorted)
   uint32_t* id;   // stable particle id

@@ -24,10 +24,10 @@
 
 namespace porosph {
 
-// The reference density of fluid particle i (its own with miscibility, else its phase's).
+// The reference volume V0 = m/rho0 of fluid particle i (stored with miscibility, else from its phase's rho0).
 template <int D, class Real>
-PSPH_HD Real reference_density(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag) {
-  return p.rho0 ? p.rho0[i] : s.phase[Tag::phase(tag)].eos.rho0;
+PSPH_HD Real reference_volume(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag) {
+  return p.ref_volume ? p.ref_volume[i] : p.mass[i] * s.phase[Tag::phase(tag)].eos.inv_rho0;
 }
 
 template <int D, class Real>
@@ -71,7 +71,7 @@ struct SpeciesStage {
                                     rate[k] += diffusion_pair(d_ij, g, c[k], read_only(in[k] + j));
                                   }
                                 });
-      const Real vol_ratio = reference_density(p, s, i, ti) / p.rho[i];  // V_i / V0_i
+      const Real vol_ratio = p.mass[i] / (p.rho[i] * reference_volume(p, s, i, ti));  // V_i / V0_i
       PSPH_UNROLL
       for (int k = 0; k < kMaxSpecies; ++k) rate[k] *= vol_ratio;
       for (int r = 0; r < sp.n_reactions; ++r)
@@ -124,8 +124,9 @@ struct SpeciesWallGhost {
   }
 };
 
-// After the species step: the reference density, mass and density of miscible fluid particles follow
-// their concentrations (physics/miscibility.hpp).
+// After the species step: the mass and density of miscible fluid particles follow their concentrations
+// (physics/miscibility.hpp). The mass is V0 rho0(C) from the stored V0, so that its rounding does not
+// accumulate step after step (which, in float, drifts the total mass by ~1e-5 in 10^4 steps).
 template <int D, class Real>
 struct MiscibleUpdate {
   ParticleView<D, Real> p;
@@ -140,11 +141,10 @@ struct MiscibleUpdate {
     Real ci[kMaxSpecies];
     PSPH_UNROLL
     for (int k = 0; k < kMaxSpecies; ++k) ci[k] = k < sp.n ? c[k][i] : Real(0);
-    const Real rho0 = mixed_reference_density(sp.miscible, s.phase[Tag::phase(ti)].eos.rho0, ci);
-    const Real ratio = rho0 / p.rho0[i];
-    p.rho0[i] = rho0;
-    p.mass[i] *= ratio;
-    p.rho[i] *= ratio;
+    const Real mass = p.ref_volume[i] * mixed_reference_density(sp.miscible, s.phase[Tag::phase(ti)].eos.rho0, ci);
+    const Real ratio = mass / p.mass[i];
+    p.mass[i] = mass;
+    p.rho[i] *= ratio;  // the volume m/rho, hence rho/rho0 and the pressure, are kept
     if (rho_prev) rho_prev[i] *= ratio;
   }
 };
@@ -161,7 +161,7 @@ struct SpeciesTotalsFunctor {
     SpeciesTotals t;
     const uint32_t ti = p.tag[i];
     if (!Tag::is_fluid(ti)) return t;
-    const double v0 = static_cast<double>(p.mass[i]) / static_cast<double>(reference_density(p, s, i, ti));
+    const double v0 = static_cast<double>(reference_volume(p, s, i, ti));
     for (int k = 0; k < n; ++k) t.amount[k] = v0 * static_cast<double>(c[k][i]);
     return t;
   }

@@ -20,10 +20,10 @@ class SpeciesState {
 
   bool active() const { return sp_.n > 0; }
   bool miscible() const { return sp_.miscible.species != 0; }
-  // Per-particle reference density (miscible cases), else null.
-  Real* rho0() { return miscible() ? rho0_.data() : nullptr; }
+  // Per-particle reference volume V0 = m/rho0 (miscible cases), else null.
+  Real* ref_volume() { return miscible() ? ref_volume_.data() : nullptr; }
 
-  // Concentrations of ps (and the reference densities they give) in the order of ps.
+  // Concentrations of ps (and, when miscible, the reference volumes m/rho0(C)) in the order of ps.
   void upload(const ParticleSet& ps, const SphParams<D, Real>& s) {
     if (!active()) return;
     const size_t n = ps.size();
@@ -35,14 +35,15 @@ class SpeciesState {
       exec_.upload(c_[k], tmp.data(), n);
     }
     if (!miscible()) return;
-    rho0_ = exec_.template alloc<Real>(n);
+    ref_volume_ = exec_.template alloc<Real>(n);
     for (size_t i = 0; i < n; ++i) {
       Real ci[kMaxSpecies] = {};
       for (int k = 0; k < sp_.n; ++k) ci[k] = static_cast<Real>(ps.conc[k][i]);
       const Real rho_ph = s.phase[Tag::phase(ps.tag[i])].eos.rho0;
-      tmp[i] = Tag::is_fluid(ps.tag[i]) ? mixed_reference_density(sp_.miscible, rho_ph, ci) : rho_ph;
+      const Real rho0 = Tag::is_fluid(ps.tag[i]) ? mixed_reference_density(sp_.miscible, rho_ph, ci) : rho_ph;
+      tmp[i] = static_cast<Real>(ps.mass[i]) / rho0;
     }
-    exec_.upload(rho0_, tmp.data(), n);
+    exec_.upload(ref_volume_, tmp.data(), n);
   }
 
   // Applies permute(buffer) to every array that follows the particles.
@@ -50,7 +51,7 @@ class SpeciesState {
   void permute(Permute&& permute) {
     if (!active()) return;
     for (int k = 0; k < sp_.n; ++k) permute(c_[k]);
-    if (miscible()) permute(rho0_);
+    if (miscible()) permute(ref_volume_);
   }
 
   // Advances the concentrations by dt at the current positions (two stages), then the miscible masses.
@@ -104,7 +105,7 @@ class SpeciesState {
   Exec& exec_;
   SpeciesParams<Real> sp_;
   bool held_ = false;
-  Buf<Real> c_[kMaxSpecies], stage_[kMaxSpecies], rho0_;
+  Buf<Real> c_[kMaxSpecies], stage_[kMaxSpecies], ref_volume_;
 };
 
 }  // namespace porosph

@@ -214,7 +214,7 @@ class Stepper {
     v.pressure = pressure_.data();
     v.drho = drho_.data();
     v.mass = mass_.data();
-    v.rho0 = species_.rho0();
+    v.ref_volume = species_.ref_volume();
     v.tag = tag_.data();
     v.key = key_.data();
     v.id = id_.data();

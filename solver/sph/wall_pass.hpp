@@ -9,11 +9,11 @@
 
 namespace porosph {
 
-// EOS pressure of fluid particle i, about its own reference density when miscibility gives it one.
+// EOS pressure of fluid particle i, about its own reference density m/V0 when miscibility gives it one.
 template <int D, class Real>
 PSPH_HD Real fluid_pressure(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag) {
   const TaitEos<Real>& eos = s.phase[Tag::phase(tag)].eos;
-  return p.rho0 ? eos.pressure(p.rho[i], p.rho0[i]) : eos.pressure(p.rho[i]);
+  return p.ref_volume ? eos.pressure(p.rho[i], p.mass[i] / p.ref_volume[i]) : eos.pressure(p.rho[i]);
 }
 
 template <int D, class Real>

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 #include <random>
 #include <regex>
@@ -68,6 +69,30 @@ RunSummary run_quietly(const std::filesystem::path& case_path, const std::vector
   opt.output_dir = out_dir;
   opt.quiet = true;
   return run_case(cfg, opt);
+}
+
+std::map<std::string, std::vector<double>> read_history(const std::filesystem::path& out_dir) {
+  std::ifstream in(out_dir / "history.csv");
+  if (!in) throw std::runtime_error("no history.csv in " + out_dir.string());
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  for (size_t at = 0; at <= line.size();) {
+    const size_t comma = std::min(line.find(',', at), line.size());
+    names.push_back(line.substr(at, comma - at));
+    at = comma + 1;
+  }
+  std::map<std::string, std::vector<double>> cols;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    size_t at = 0;
+    for (const auto& n : names) {
+      size_t used = 0;
+      cols[n].push_back(std::stod(line.substr(at), &used));
+      at += used + 1;
+    }
+  }
+  return cols;
 }
 
 bool device_usable(const std::string& device) {

@@ -1,6 +1,7 @@
 #pragma once
 // Helpers shared by the tests: temporary case directories, running a case in-process, reading frames.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,9 @@ std::vector<Frame> read_series(const std::filesystem::path& out_dir);
 // Runs a case (directory or case.toml) with overrides into out_dir on the given device, quietly.
 RunSummary run_quietly(const std::filesystem::path& case_path, const std::vector<std::string>& overrides,
                        const std::filesystem::path& out_dir, const std::string& device, int threads = 2);
+
+// The columns of out_dir/history.csv by name.
+std::map<std::string, std::vector<double>> read_history(const std::filesystem::path& out_dir);
 
 // Whether the backend can run on this machine (cuda needs a GPU).
 bool device_usable(const std::string& device);
