@@ -26,7 +26,9 @@ add_executable(unit_tests
   unit/test_neighbours.cpp
   unit/test_case_reader.cpp
   unit/test_vtu.cpp
-  unit/test_operators.cpp)
+  unit/test_operators.cpp
+  unit/test_transport_terms.cpp
+  unit/test_species_reader.cpp)
 target_link_libraries(unit_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS unit)

@@ -1,6 +1,7 @@
 #pragma once
 // The species arrays of a Stepper (one per species, allocated only when the case has species) and the
 // species part of a time step (sph/species_pass.hpp), on any Exec.
+#include <string>
 #include <vector>
 
 #include "sph/particle_set.hpp"
@@ -23,19 +24,35 @@ class SpeciesState {
   // Per-particle reference volume V0 = m/rho0 (miscible cases), else null.
   Real* ref_volume() { return miscible() ? ref_volume_.data() : nullptr; }
 
+  // The arrays for n particles (nothing without species).
+  void allocate(uint32_t n) {
+    if (!active()) return;
+    for (int k = 0; k < sp_.n; ++k) {
+      c_[k] = exec_.template alloc<Real>(n);
+      stage_[k] = exec_.template alloc<Real>(n);
+    }
+    if (miscible()) ref_volume_ = exec_.template alloc<Real>(n);
+  }
+
+  // f(name, buffer) for every array that is part of the state (a checkpoint's; stage_ is scratch).
+  template <class F>
+  void for_each_state_array(F&& f) {
+    if (!active()) return;
+    for (int k = 0; k < sp_.n; ++k) f("species_" + std::to_string(k), c_[k]);
+    if (miscible()) f(std::string("ref_volume"), ref_volume_);
+  }
+
   // Concentrations of ps (and, when miscible, the reference volumes m/rho0(C)) in the order of ps.
   void upload(const ParticleSet& ps, const SphParams<D, Real>& s) {
     if (!active()) return;
     const size_t n = ps.size();
+    allocate(static_cast<uint32_t>(n));
     std::vector<Real> tmp(n);
     for (int k = 0; k < sp_.n; ++k) {
-      c_[k] = exec_.template alloc<Real>(n);
-      stage_[k] = exec_.template alloc<Real>(n);
       for (size_t i = 0; i < n; ++i) tmp[i] = static_cast<Real>(ps.conc[k][i]);
       exec_.upload(c_[k], tmp.data(), n);
     }
     if (!miscible()) return;
-    ref_volume_ = exec_.template alloc<Real>(n);
     for (size_t i = 0; i < n; ++i) {
       Real ci[kMaxSpecies] = {};
       for (int k = 0; k < sp_.n; ++k) ci[k] = static_cast<Real>(ps.conc[k][i]);

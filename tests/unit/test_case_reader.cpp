@@ -4,10 +4,10 @@
 
 #include "case/case_config.hpp"
 #include "case/particle_builder.hpp"
-#include "support/test_support.hpp"
+#include "support/case_text.hpp"
 
 using namespace porosph;
-using porosph::test::TempDir;
+using namespace porosph::test;
 
 namespace {
 
@@ -34,31 +34,6 @@ box = { min = [0.0, 0.0], max = [1.0, 0.5] }
 [time]
 end = 0.1
 )";
-
-std::string replace(std::string s, const std::string& from, const std::string& to) {
-  const size_t at = s.find(from);
-  EXPECT_NE(at, std::string::npos) << "test bug: '" << from << "' not in the case";
-  return s.replace(at, from.size(), to);
-}
-
-// Reads the text as a case and returns the error message ("" if it was accepted).
-std::string error_of(const std::string& text) {
-  TempDir dir("case");
-  dir.write("case.toml", text);
-  try {
-    read_case(dir.path());
-  } catch (const CaseError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-void expect_error(const std::string& text, const std::vector<std::string>& parts) {
-  const std::string msg = error_of(text);
-  ASSERT_FALSE(msg.empty()) << "accepted:\n" << text;
-  EXPECT_NE(msg.find("case.toml"), std::string::npos) << msg;
-  for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << "'" << p << "' missing from:\n" << msg;
-}
 
 }  // namespace
 
