@@ -13,6 +13,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from porosph_results import Frame, history, line_probe, relative_l2, series  # noqa: E402
+from plots import finish, finish_panels  # noqa: E402
 from transport_refs import bateman, chain_on_slab  # noqa: E402
 
 NAMES = ["nuclide1", "nuclide2", "nuclide3"]
@@ -42,12 +43,7 @@ def check_mixed(out, png, tol_single, tol_chain):
         ax.plot(h["time"][::4], h[f"species_{n}"][::4] / h["species_nuclide1"][0], "o", ms=2.5, color=f"C{k}",
                 label=f"{n} (lambda = {LAMBDA_MIXED[k]:g} 1/s)")
         ax.plot(ts, r, "-", color=f"C{k}", lw=1)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("C / C0")
-    ax.set_title("Decay chain 1 -> 2 -> 3: SPH totals (markers) vs Bateman (lines)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish(fig, ax, png, "t [s]", "C / C0", "Decay chain 1 -> 2 -> 3: SPH totals (markers) vs Bateman (lines)")
     print(f"  largest error: nuclide1 vs C0 exp(-lambda t) up to 3 half-lives {worst1:.3e} (tolerance {tol_single:g}), "
           f"chain vs Bateman {worst_chain:.3e} (tolerance {tol_chain:g})")
     return worst1 <= tol_single and worst_chain <= tol_chain
@@ -73,12 +69,7 @@ def check_slab(out, png, tol):
             ax.plot(p["y"][::4], p[f"C.{n}"][::4], "o", ms=2.5, color=f"C{k}", label=n)
         ax.set_xlim(0.2, 0.8)
         ax.set_title(f"t = {t:g} s")
-        ax.set_xlabel("z [m]")
-    axes[0].set_ylabel("C [kg/m$^3$]")
-    axes[0].legend(fontsize=8)
-    fig.suptitle("Decay chain with diffusion: SPH (markers) vs exact (lines)")
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish_panels(fig, axes, png, "z [m]", "C [kg/m$^3$]", "Decay chain with diffusion: SPH (markers) vs exact (lines)")
     print(f"  largest error {worst:.3e} (tolerance {tol:g})")
     return worst <= tol
 

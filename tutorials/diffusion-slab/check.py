@@ -13,6 +13,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from porosph_results import Frame, history, line_probe, relative_l2, series  # noqa: E402
+from plots import finish  # noqa: E402
 from transport_refs import slab, two_media  # noqa: E402
 
 D, Z1, Z2 = 0.01, 0.45, 0.55
@@ -43,13 +44,8 @@ def check_slab(out, png):
             ax.plot(zs, slab(zs, t, D, Z1, Z2, L=1.0), "-", color=colour, lw=1)
         p = probe[min(probe, key=lambda k: abs(k - t))]
         ax.plot(p["y"][::4], p["C.tracer"][::4], "o", ms=2.5, color=colour, label=f"t = {t:g} s")
-    ax.set_xlabel("z [m]")
-    ax.set_ylabel("C [kg/m$^3$]")
     ax.set_xlim(0.2, 0.8)
-    ax.set_title("Slab diffusion, D = 0.01 m$^2$/s: SPH (markers) vs exact (lines)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish(fig, ax, png, "z [m]", "C [kg/m$^3$]", "Slab diffusion, D = 0.01 m$^2$/s: SPH (markers) vs exact (lines)")
     return worst
 
 
@@ -75,12 +71,7 @@ def check_two_media(out, png):
         ax.plot(p["x"][keep][::3], p["C.tracer"][keep][::3], "o", ms=2.5, color=colour, label=f"t = {t:g} s")
     ax.axvline(0, color="0.6", lw=0.8)
     ax.axhline(np.sqrt(D_FAST) / (np.sqrt(D_FAST) + np.sqrt(D_SLOW)), color="0.6", lw=0.8, ls=":")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("C [kg/m$^3$]")
-    ax.set_title("Two media: SPH (markers) vs exact (lines); interface C = 2/3")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish(fig, ax, png, "x [m]", "C [kg/m$^3$]", "Two media: SPH (markers) vs exact (lines); interface C = 2/3")
     return worst
 
 

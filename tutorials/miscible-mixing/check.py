@@ -13,6 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
+from plots import finish  # noqa: E402
 from porosph_results import Frame, history, series  # noqa: E402
 
 RHO_WATER, RHO_LIGHT = 1000.0, 800.0
@@ -70,12 +71,7 @@ def profile_3d(out, png):
         order = np.argsort(p[sel, 0])
         ax.plot(p[sel, 0][order], reference_density(fr)[sel][order], "o-", ms=3, lw=0.8, label=f"t = {t:g} s")
     ax.axhline(SEED["3D"], color="0.5", ls=":", lw=1, label="seed's 996 kg/m$^3$")
-    ax.set_xlabel("x [m]")
-    ax.set_ylabel("reference density [kg/m$^3$]")
-    ax.set_title("3D sphere of 800 in 1000 mixing (row through the centre)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish(fig, ax, png, "x [m]", "reference density [kg/m$^3$]", "3D sphere of 800 in 1000 mixing (row through the centre)")
 
 
 def main():

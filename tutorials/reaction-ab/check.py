@@ -14,6 +14,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "common"))
 from porosph_results import Frame, history, line_probe, relative_l2, series  # noqa: E402
+from plots import finish, finish_panels  # noqa: E402
 from transport_refs import bimolecular, reaction_diffusion_1d  # noqa: E402
 
 K_MIXED, K_FRONT, D_FRONT = 1.0, 10.0, 1e-3
@@ -39,12 +40,7 @@ def check_mixed(out, png, tol):
     for k, (n, ref) in enumerate([("A", ca), ("B", cb), ("P", cp)]):
         ax.plot(h["time"][::5], h[f"species_{n}"][::5] / v, "o", ms=2.5, color=f"C{k}", label=n)
         ax.plot(ts, ref, "-", color=f"C{k}", lw=1)
-    ax.set_xlabel("t [s]")
-    ax.set_ylabel("C [kg/m$^3$]")
-    ax.set_title("A + B -> P, k = 1: SPH (markers) vs exact (lines)")
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish(fig, ax, png, "t [s]", "C [kg/m$^3$]", "A + B -> P, k = 1: SPH (markers) vs exact (lines)")
     print(f"  largest error {worst:.3e} (tolerance {tol:g})")
     return worst <= tol
 
@@ -73,12 +69,8 @@ def check_front(out, png, tol, t_min):
             ax.plot(x_ref[sel], r[k][sel], "-", color=f"C{k}", lw=1)
             ax.plot(p["x"][keep][::2], p[f"C.{n}"][keep][::2], "o", ms=2.2, color=f"C{k}", label=n)
         ax.set_title(f"t = {t:g} s")
-        ax.set_xlabel("x [m]")
-    axes[0].set_ylabel("C [kg/m$^3$]")
-    axes[0].legend(fontsize=8)
-    fig.suptitle("A + B -> P front, k = 10, D = 1e-3 m$^2$/s: SPH (markers) vs finite volumes (lines)")
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
+    finish_panels(fig, axes, png, "x [m]", "C [kg/m$^3$]",
+                  "A + B -> P front, k = 10, D = 1e-3 m$^2$/s: SPH (markers) vs finite volumes (lines)")
     print(f"  largest error from t = {t_min:g} s {worst:.3e} (tolerance {tol:g})")
     return worst <= tol
 
