@@ -50,4 +50,6 @@ set(POROSPH_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with meshio, v
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_FILE:porosph>)
 add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
                                        ${POROSPH_SYSTEM_PYTHON})
-set_tests_properties(cli outputs_readable PROPERTIES LABELS endtoend)
+add_test(NAME species_outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/species_outputs.sh
+                                               $<TARGET_FILE:porosph> ${POROSPH_SYSTEM_PYTHON})
+set_tests_properties(cli outputs_readable species_outputs_readable PROPERTIES LABELS endtoend)
