@@ -22,6 +22,10 @@ namespace {
 
 const std::filesystem::path kTutorials = source_root() / "tutorials";
 
+// These cases hold 144 to 2400 particles: two OpenMP threads gain little over the ~20 parallel regions
+// of a step, and on a busy machine their barriers cost far more (a 1 s test took 20 s at load 4 on 2 cores).
+constexpr int kThreads = 1;
+
 // Largest relative change of a history column over the run.
 double drift(const std::vector<double>& v) {
   double d = 0;
@@ -65,7 +69,8 @@ class Transport : public OnBackend {
 TEST_P(Transport, SlabDiffusion) {
   TempDir dir("slab");
   run_quietly(kTutorials / "diffusion-slab",
-              {"particles.dp=0.01", "domain.max=[0.12, 1.0]", "time.output_times=[0.25, 1.0]"}, dir.path(), device());
+              {"particles.dp=0.01", "domain.max=[0.12, 1.0]", "time.output_times=[0.25, 1.0]"}, dir.path(), device(),
+              kThreads);
   const auto frames = read_series(dir.path());
   ASSERT_EQ(frames.size(), 3u);
   for (const auto& fr : frames) {
@@ -85,7 +90,7 @@ TEST_P(Transport, SlabDiffusion) {
 TEST_P(Transport, TwoMediaWithDifferentD) {
   TempDir dir("two-media");
   run_quietly(kTutorials / "diffusion-slab/two-media.toml", {"particles.dp=0.01", "domain.max=[1.0, 0.12]"}, dir.path(),
-              device());
+              device(), kThreads);
   for (const auto& fr : read_series(dir.path())) {
     if (fr.time == 0) continue;
     const double err = fluid_error(
@@ -124,7 +129,7 @@ concentration = { s = 1.0 }
 end = 1.0
 output_times = [0.25, 1.0]
 )");
-  run_quietly(dir.path(), {}, dir.path() / "out", device());
+  run_quietly(dir.path(), {}, dir.path() / "out", device(), kThreads);
   for (const auto& fr : read_series(dir.path() / "out")) {
     if (fr.time == 0) continue;
     const double err = fluid_error(
@@ -137,7 +142,7 @@ output_times = [0.25, 1.0]
 
 TEST_P(Transport, DecayAndChain) {
   TempDir dir("decay");
-  run_quietly(kTutorials / "decay-chain", {}, dir.path(), device());
+  run_quietly(kTutorials / "decay-chain", {}, dir.path(), device(), kThreads);
   const std::vector<double> lambda{0.1, 0.01, 0.001};
   const double three_half_lives = 3 * std::log(2.0) / lambda[0];
   for (const auto& fr : read_series(dir.path())) {
@@ -158,7 +163,8 @@ TEST_P(Transport, DecayAndChain) {
 TEST_P(Transport, MiscibleDiscMixesToTheVolumeWeightedDensity) {
   for (const std::string integrator : {"symplectic", "verlet"}) {
     TempDir dir("miscible");
-    run_quietly(kTutorials / "miscible-mixing", {"time.integrator=\"" + integrator + "\""}, dir.path(), device());
+    run_quietly(kTutorials / "miscible-mixing", {"time.integrator=\"" + integrator + "\""}, dir.path(), device(),
+                kThreads);
     const auto frames = read_series(dir.path());
     const Frame& last = frames.back();
     const auto rho = last.column("density");
@@ -186,7 +192,7 @@ TEST_P(Transport, MiscibleDiscMixesToTheVolumeWeightedDensity) {
 
 TEST_P(Transport, BimolecularWellMixed) {
   TempDir dir("bimolecular");
-  run_quietly(kTutorials / "reaction-ab", {}, dir.path(), device());
+  run_quietly(kTutorials / "reaction-ab", {}, dir.path(), device(), kThreads);
   for (const auto& fr : read_series(dir.path())) {
     if (fr.time == 0) continue;
     const double ca = fluid_mean(fr, "C.A"), cp = fluid_mean(fr, "C.P");
@@ -200,8 +206,9 @@ TEST_P(Transport, BimolecularWellMixed) {
 TEST_P(Transport, ReactionFrontConservedCombinations) {
   TempDir dir("front");
   run_quietly(kTutorials / "reaction-ab/front.toml",
-              {"particles.dp=0.01", "domain.max=[0.5, 0.12]", "time.end=1.0", "time.output_times=[1.0]"}, dir.path(),
-              device());
+              {"particles.dp=0.01", "domain.max=[0.5, 0.12]", "time.end=1.0", "time.output_times=[1.0]",
+               "time.reaction_factor=0.05"},  // the combinations do not depend on the reaction's accuracy
+              dir.path(), device(), kThreads);
   const Frame& fr = read_series(dir.path()).back();
   const auto x = fr.coord(0);
   const auto a = fr.column("C.A"), b = fr.column("C.B"), p = fr.column("C.P");
