@@ -10,7 +10,9 @@ add_library(porosph_core STATIC
   io/history.cpp
   io/particle_io.cpp
   io/line_probe.cpp
+  io/checkpoint.cpp
   run/progress.cpp
+  run/signals.cpp
   run/simulation.cpp
   backends/backend_factory.cpp
   backends/cpu/cpu_backend.cpp)
@@ -26,7 +28,7 @@ if(POROSPH_HAVE_CUDA)
                                                  POSITION_INDEPENDENT_CODE ON)
   target_include_directories(porosph_cuda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(porosph_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math -lineinfo>)
-  target_link_libraries(porosph_cuda PUBLIC CUDA::cudart PRIVATE porosph_warnings)
+  target_link_libraries(porosph_cuda PUBLIC CUDA::cudart_static PRIVATE porosph_warnings)
   target_link_libraries(porosph_core PUBLIC porosph_cuda)
 else()
   target_sources(porosph_core PRIVATE backends/cuda/no_cuda.cpp)

@@ -8,6 +8,7 @@
 #include "sph/particle_set.hpp"
 #include "sph/physics_setup.hpp"
 #include "sph/step_stats.hpp"
+#include "sph/stepper_state.hpp"
 
 namespace porosph {
 
@@ -23,7 +24,9 @@ class Backend {
   virtual void download(ParticleSet& ps) = 0;
   virtual void enable_timing(bool on) = 0;  // per-stage timing (synchronises; benchmarks only)
   virtual StageTimes stage_times() const = 0;
-  virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
+    virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
+  virtual StepperState save_state() = 0;    // everything a checkpoint needs, in the backend's order
+  virtual void restore_state(const StepperState& s) = 0;
 };
 
 // Raised when a requested backend cannot run here (no GPU, built without CUDA).
@@ -35,13 +38,14 @@ class BackendUnavailable : public std::runtime_error {
 struct BackendOptions {
   std::string device = "cpu";  // cpu | cuda | cpu-float (the GPU's storage and precision on the CPU, for tests)
   int threads = 0;             // CPU threads, 0: OpenMP default
-  int gpu = 0;                 // CUDA device index
+    int gpu = 0;                 // CUDA device index
+  int reach = 0;               // neighbour cells per support (1 or 2); 0: the backend's default
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);
-std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads);
-std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads);
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu);
+std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach = 0);
+std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach = 0);
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach = 0);
 bool cuda_backend_compiled();
 bool cuda_device_available(std::string* why = nullptr);
 

@@ -47,9 +47,10 @@ struct TimeControl {
   double end = 0;
   double dt_fixed = 0;  // 0: adaptive
   TimestepLimits limits;
-  double output_interval = 0;        // 0: only output_times (and the end)
-  std::vector<double> output_times;  // extra output instants
-  int history_every = 100;           // steps between history.csv lines
+  double output_interval = 0;           // 0: only output_times (and the end)
+  std::vector<double> output_times;     // extra output instants
+  int history_every = 100;              // steps between history.csv lines
+  double density_band[2] = {0.5, 2.0};  // rho / rho0 outside it stops the run (blow-up)
 };
 
 struct CaseConfig {
@@ -65,6 +66,8 @@ struct CaseConfig {
   int threads = 0;
   std::filesystem::path output_dir = "out";
   std::vector<LineProbe> lines;
+  double checkpoint_interval = 0;         // simulated seconds between checkpoints (0: none by time)
+  double checkpoint_wall_interval = 600;  // wall seconds between checkpoints (0: none by wall time)
 };
 
 // Thrown for anything wrong in a case: the message names the file and, where known, the line and key.

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "io/history.hpp"
 #include "io/io_error.hpp"
 #include "physics/kernel.hpp"
 
@@ -79,17 +80,22 @@ struct Bins {
 
 }  // namespace
 
-LineProbeWriter::LineProbeWriter(const std::filesystem::path& path, const LineProbe& probe, const PhysicsSetup& setup)
+LineProbeWriter::LineProbeWriter(const std::filesystem::path& path, const LineProbe& probe, const PhysicsSetup& setup,
+                                 size_t resume_outputs)
     : path_(path), probe_(probe), setup_(setup) {
-  f_ = std::fopen(path.c_str(), "w");
-  if (!f_) throw IoError("cannot create '" + path.string() + "': " + std::strerror(errno));
   std::string head = "time,s,x,y";
   if (setup.dim == 3) head += ",z";
   head += ",support,density";
   for (const auto& sp : setup.transport.species) head += ",C." + sp.name;
   head += "\n";
-  if (std::fputs(head.c_str(), f_) < 0 || std::fflush(f_) != 0)
-    throw IoError("cannot write '" + path.string() + "': " + std::strerror(errno));
+  if (resume_outputs == kFresh) {
+    f_ = open_csv(path, head);
+    return;
+  }
+  // Each output wrote `points` rows; rows of outputs after the checkpoint would be written again.
+  const size_t rows = resume_outputs * static_cast<size_t>(probe.points);
+  size_t kept = 0;
+  f_ = open_csv(path, head, [&](const std::string&) { return kept++ < rows; });
 }
 
 LineProbeWriter::~LineProbeWriter() {

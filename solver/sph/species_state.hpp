@@ -42,11 +42,11 @@ class SpeciesState {
     if (miscible()) f(std::string("ref_volume"), ref_volume_);
   }
 
-  // Concentrations of ps (and, when miscible, the reference volumes m/rho0(C)) in the order of ps.
+  // Concentrations of ps (and, when miscible, the reference volumes m/rho0(C)) in the order of ps, into
+  // arrays allocate() sized for ps.
   void upload(const ParticleSet& ps, const SphParams<D, Real>& s) {
     if (!active()) return;
     const size_t n = ps.size();
-    allocate(static_cast<uint32_t>(n));
     std::vector<Real> tmp(n);
     for (int k = 0; k < sp_.n; ++k) {
       for (size_t i = 0; i < n; ++i) tmp[i] = static_cast<Real>(ps.conc[k][i]);
