@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Checkpoints and restarts (CPU backend): a run killed with SIGKILL and restarted from its last checkpoint
 # ends bit for bit where an uninterrupted run ends; SIGTERM writes a checkpoint and exits 143; damaged
-# checkpoints are refused with a message and the previous one can be used instead.
+# checkpoints are refused with a message and the previous one can be used instead. Species: a miscible
+# case (concentrations, reference volumes, masses) restarted from a mid-run checkpoint ends bit for bit
+# as the run that wrote it, history.csv and the line probe's CSV included.
 set -u
 porosph="$1"
 case_dir="$(cd "$(dirname "$0")/../../tutorials/couette" && pwd)"
@@ -60,4 +62,20 @@ echo "not a checkpoint" >"$tmp/junk.bin"
 # the previous checkpoint is still usable
 "$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" --restart "$tmp/full/checkpoint.prev.bin" &&
   ok "previous checkpoint restarts" || bad "previous checkpoint"
+# Species (tutorials/miscible-mixing, coarse, 289 particles: one thread, as the transport tests): restart
+# from the checkpoint at t = 0.3 of a run to 0.6.
+mix_dir="$(cd "$(dirname "$0")/../../tutorials/miscible-mixing" && pwd)"
+for integrator in symplectic verlet; do
+  margs=(--set particles.dp=0.02 --set time.end=0.6 --set "time.output_times=[0.2, 0.4, 0.6]"
+         --set "time.integrator=\"$integrator\"" --set output.checkpoint_interval=0.3 --threads 1 --quiet)
+  "$porosph" run "$mix_dir" "${margs[@]}" --output "$tmp/mix-$integrator" || bad "species run ($integrator)"
+  cp -r "$tmp/mix-$integrator" "$tmp/mix-$integrator-resumed"
+  rm -f "$tmp/mix-$integrator-resumed"/particles_000[23].vtu
+  "$porosph" run "$mix_dir" "${margs[@]}" --output "$tmp/mix-$integrator-resumed" \
+    --restart "$tmp/mix-$integrator-resumed/checkpoint.prev.bin" || bad "species restart ($integrator)"
+  for f in particles_0002.vtu particles_0003.vtu history.csv line_diameter.csv series.pvd; do
+    if cmp -s "$tmp/mix-$integrator/$f" "$tmp/mix-$integrator-resumed/$f"; then ok "species restart ($integrator): $f identical"
+    else bad "species restart ($integrator): $f differs"; fi
+  done
+done
 exit $fail
