@@ -33,9 +33,12 @@ struct StepStatsFunctor {
       if (p.id[i] < s.first_bad_id) s.first_bad_id = p.id[i];
       return s;
     }
-        s.v_max2 = v2;
+    s.v_max2 = v2;
     s.a_max2 = a2;
-    s.rho_min = s.rho_max = r * static_cast<double>(this->s.phase[Tag::phase(p.tag[i])].eos.inv_rho0);
+    // Against the particle's own reference density: m / V0 where a species is miscible (rho0(C)).
+    const double inv_rho0 = p.ref_volume ? static_cast<double>(p.ref_volume[i]) / static_cast<double>(p.mass[i])
+                                         : static_cast<double>(this->s.phase[Tag::phase(p.tag[i])].eos.inv_rho0);
+    s.rho_min = s.rho_max = r * inv_rho0;
     s.rho_min_id = s.rho_max_id = p.id[i];
     return s;
   }
