@@ -20,7 +20,7 @@ bad() { echo "FAIL $*"; fail=1; }
 # SIGKILL once a checkpoint exists, then restart.
 "$porosph" run "$case_dir" "${args[@]}" --output "$tmp/killed" &
 pid=$!
-for _ in $(seq 1 600); do [ -f "$tmp/killed/checkpoint.prev.bin" ] && break; sleep 0.05; done
+while kill -0 $pid 2>/dev/null && [ ! -f "$tmp/killed/checkpoint.prev.bin" ]; do sleep 0.05; done  # however busy the machine
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
 [ -f "$tmp/killed/checkpoint.bin" ] || bad "no checkpoint before the kill"
@@ -32,7 +32,7 @@ done
 # SIGTERM: checkpoint, exit 143, then restart to the same end.
 "$porosph" run "$case_dir" "${args[@]}" --output "$tmp/term" &
 pid=$!
-for _ in $(seq 1 600); do [ -f "$tmp/term/checkpoint.bin" ] && break; sleep 0.05; done
+while kill -0 $pid 2>/dev/null && [ ! -f "$tmp/term/checkpoint.bin" ]; do sleep 0.05; done
 kill -TERM $pid
 wait $pid
 code=$?
