@@ -2,16 +2,17 @@
 add_library(porosph_core STATIC
   case/toml_table.cpp
   case/case_reader.cpp
+  case/species_reader.cpp
   case/particle_builder.cpp
   io/atomic_file.cpp
   io/vtu.cpp
   io/pvd.cpp
   io/history.cpp
   io/particle_io.cpp
+  io/line_probe.cpp
   io/checkpoint.cpp
-    run/progress.cpp
+  run/progress.cpp
   run/signals.cpp
-
   run/simulation.cpp
   backends/backend_factory.cpp
   backends/cpu/cpu_backend.cpp)

@@ -27,7 +27,9 @@ add_executable(unit_tests
   unit/test_neighbours.cpp
   unit/test_case_reader.cpp
   unit/test_vtu.cpp
-  unit/test_operators.cpp)
+  unit/test_operators.cpp
+  unit/test_transport_terms.cpp
+  unit/test_species_reader.cpp)
 target_link_libraries(unit_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME unit COMMAND unit_tests)
 set_tests_properties(unit PROPERTIES LABELS unit)
@@ -46,6 +48,7 @@ add_executable(validation_tests
   validation/test_rest_box.cpp
   validation/test_channel_flows.cpp
   validation/test_backend_agreement.cpp
+  validation/test_transport.cpp
   validation/test_seed_resolution_gpu.cpp)
 target_link_libraries(validation_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendAgreement.CpuFloat*)  # cpu, cpufloat
@@ -58,12 +61,14 @@ set(POROSPH_SYSTEM_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with meshio, v
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/cli.sh $<TARGET_FILE:porosph>)
 add_test(NAME outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/outputs.sh $<TARGET_FILE:porosph>
                                        ${POROSPH_SYSTEM_PYTHON})
+add_test(NAME species_outputs_readable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/species_outputs.sh
+                                               $<TARGET_FILE:porosph> ${POROSPH_SYSTEM_PYTHON})
 add_test(NAME restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/restart.sh $<TARGET_FILE:porosph>)
 add_test(NAME blowup COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/blowup.sh $<TARGET_FILE:porosph>
                                 ${POROSPH_SYSTEM_PYTHON})
 add_test(NAME disk_full COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/endtoend/diskfull.sh $<TARGET_FILE:porosph>)
 set_tests_properties(disk_full PROPERTIES SKIP_RETURN_CODE 77)
-set_tests_properties(cli outputs_readable restart blowup disk_full PROPERTIES LABELS endtoend)
+set_tests_properties(cli outputs_readable species_outputs_readable restart blowup disk_full PROPERTIES LABELS endtoend)
 
 # Meshing (porosph-mesh, meshing/tests): only where gmsh's C++ API was found.
 if(TARGET porosph_meshing)

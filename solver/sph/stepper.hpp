@@ -11,6 +11,7 @@
 #include "sph/particle_set.hpp"
 #include "sph/passes.hpp"
 #include "sph/reductions.hpp"
+#include "sph/species_state.hpp"
 #include "sph/stepper_state.hpp"
 #include "sph/wall_pass.hpp"
 
@@ -23,8 +24,14 @@ class Stepper {
   using Buf = typename Exec::template Buffer<T>;
 
   Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params,
-          Integrator integrator = Integrator::symplectic, int verlet_reset = 40)
-      : exec_(exec), grid_(grid), params_(params), integrator_(integrator), verlet_reset_(verlet_reset) {}
+          Integrator integrator = Integrator::symplectic, int verlet_reset = 40,
+          const SpeciesParams<Real>& species = SpeciesParams<Real>{})
+      : exec_(exec),
+        grid_(grid),
+        params_(params),
+        integrator_(integrator),
+        verlet_reset_(verlet_reset),
+        species_(exec, species) {}
 
   void set_params(const SphParams<D, Real>& params) { params_ = params; }
   const SphParams<D, Real>& params() const { return params_; }
@@ -49,6 +56,7 @@ class Stepper {
     exec_.upload(tag_, ps.tag.data(), n_);
     exec_.upload(id_, ps.id.data(), n_);
     if (grid_.cell_relative) upload_cell_positions(ps);
+    species_.upload(ps, params_);
     verlet_count_ = 0;
     rebuild();
   }
@@ -59,6 +67,8 @@ class Stepper {
   StepStats step_verlet(double dt) {
     const auto v = view();
     lap();
+    species_.step(v, params_, dt, rho_prev_.data());
+    lap(StageTimes::species);
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
     exec_.for_each(n_, FusedPass<D, Real>{v, params_});
@@ -74,6 +84,8 @@ class Stepper {
   StepStats step_symplectic(double dt) {
     const auto v = view();
     lap();
+    species_.step(v, params_, dt, nullptr);
+    lap(StageTimes::species);
     exec_.for_each(n_, ContinuityPass<D, Real>{v, params_});
     lap(StageTimes::continuity);
     exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
@@ -100,10 +112,13 @@ class Stepper {
   void enable_timing(bool on) { timing_ = on; }
   const StageTimes& stage_times() const { return times_; }
 
-  StepStats stats() { return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view(), params_}, CombineStats{}); }
+  StepStats stats() {
+    return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view(), params_}, CombineStats{});
+  }
   Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
+  SpeciesTotals species_totals() { return species_.totals(view(), params_); }
 
-    // The full state in the current particle order (for checkpoints), and its restoration: a restored
+  // The full state in the current particle order (for checkpoints), and its restoration: a restored
   // stepper continues exactly as the one that saved (the re-sort of a sorted order is the identity).
   StepperState save_state() {
     StepperState st;
@@ -170,11 +185,11 @@ class Stepper {
           exec_.download(rbuf.data(), rel_[d], n_);
           for (uint32_t i = 0; i < n_; ++i) {
             int c[D];
-                        if (key[i] == grid_.lost_key()) {
+            if (key[i] == grid_.lost_key()) {
               dbuf[i] = std::nan("");
               continue;
             }
-                        grid_.cell_of_key(grid_.cell_of_sort_key(key[i]), c);
+            grid_.cell_of_key(grid_.cell_of_sort_key(key[i]), c);
             dbuf[i] = grid_.cell_origin(c[d], d) + static_cast<double>(rbuf[i]);
           }
         } else {
@@ -198,6 +213,7 @@ class Stepper {
       ps.tag[id[i]] = tag[i];
       ps.id[i] = i;
     }
+    species_.download(ps, id);
   }
 
   ParticleView<D, Real> view() {
@@ -214,6 +230,7 @@ class Stepper {
     v.pressure = pressure_.data();
     v.drho = drho_.data();
     v.mass = mass_.data();
+    v.ref_volume = species_.ref_volume();
     v.tag = tag_.data();
     v.key = key_.data();
     v.id = id_.data();
@@ -227,9 +244,9 @@ class Stepper {
   // Cell keys, sort by cell, reorder particle data, cell ranges.
   void rebuild() {
     exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
-        // tmp_u_ is free until the reordering below, so the sort may use it
-        exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_start_.data(), cell_end_.data(),
-                         tmp_u_.data());
+    // tmp_u_ is free until the reordering below, so the sort may use it
+    exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_start_.data(), cell_end_.data(),
+                     tmp_u_.data());
     for (int d = 0; d < D; ++d) {
       if (!grid_.cell_relative) permute(pos_[d], tmp_d_);
       permute(rel_[d], tmp_r_);
@@ -243,6 +260,7 @@ class Stepper {
     }
     permute(tag_, tmp_u_);
     permute(id_, tmp_u_);
+    species_.permute([&](Buf<Real>& a) { permute(a, tmp_r_); });
   }
 
   // Every array, sized for n particles and zeroed where nothing is uploaded.
@@ -276,6 +294,7 @@ class Stepper {
     if (!cell_mode) tmp_d_ = exec_.template alloc<double>(n_);
     tmp_r_ = exec_.template alloc<Real>(n_);
     tmp_u_ = exec_.template alloc<uint32_t>(n_);
+    species_.allocate(n_);
   }
 
   // The arrays that make up the state (everything else is recomputed by a step or a rebuild).
@@ -297,6 +316,7 @@ class Stepper {
     f("mass", mass_);
     f("tag", tag_);
     f("id", id_);
+    species_.for_each_state_array(f);
   }
 
   // Cell-relative storage: the host bins the initial positions (double) into cell keys and offsets.
@@ -308,7 +328,7 @@ class Stepper {
       double x[D];
       Real r[D];
       for (int d = 0; d < D; ++d) x[d] = ps.pos[d][i];
-            bin_point(grid_, x, Tag::is_wall(ps.tag[i]), key[i], r);
+      bin_point(grid_, x, Tag::is_wall(ps.tag[i]), key[i], r);
       for (int d = 0; d < D; ++d) rel[d][i] = r[d];
     }
     exec_.upload(key_, key.data(), n_);
@@ -344,6 +364,7 @@ class Stepper {
   Buf<double> tmp_d_;
   Buf<Real> tmp_r_;
   Buf<uint32_t> tmp_u_;
+  SpeciesState<D, Real, Exec> species_;
   bool timing_ = false;
   StageTimes times_;
   std::chrono::steady_clock::time_point last_;
