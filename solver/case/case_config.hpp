@@ -23,24 +23,33 @@ struct FluidRegion {
   Shape shape;
   int phase = 0;
   double velocity[3] = {0, 0, 0};
-  std::string where;  // "file:line" of the entry, for messages
+  std::vector<double> concentration;  // initial value per species (file particles: unless the file has C.<name>)
+  std::string where;                  // "file:line" of the entry, for messages
 };
 
 struct WallRegion {
   Shape shape;
-  bool hollow = false;  // keep only the wall_layers next to the surface of a box or sphere
-  int group = 0;  // index into PhysicsSetup::groups
-  int phase = 0;  // the phase whose EOS turns the wall pressure into a density
+  bool hollow = false;                // keep only the wall_layers next to the surface of a box or sphere
+  int group = 0;                      // index into PhysicsSetup::groups
+  int phase = 0;                      // the phase whose EOS turns the wall pressure into a density
+  std::vector<double> concentration;  // held value per species (used where the group holds it fixed)
   std::string where;
+};
+
+// A line along which species concentrations (and density) are interpolated at every output time.
+struct LineProbe {
+  std::string name;  // file line_<name>.csv
+  double from[3] = {0, 0, 0}, to[3] = {0, 0, 0};
+  int points = 101;
 };
 
 struct TimeControl {
   double end = 0;
   double dt_fixed = 0;  // 0: adaptive
   TimestepLimits limits;
-  double output_interval = 0;        // 0: only output_times (and the end)
-  std::vector<double> output_times;  // extra output instants
-    int history_every = 100;           // steps between history.csv lines
+  double output_interval = 0;           // 0: only output_times (and the end)
+  std::vector<double> output_times;     // extra output instants
+  int history_every = 100;              // steps between history.csv lines
   double density_band[2] = {0.5, 2.0};  // rho / rho0 outside it stops the run (blow-up)
 };
 
@@ -55,7 +64,8 @@ struct CaseConfig {
   TimeControl time;
   std::string device = "cpu";  // cpu | cuda
   int threads = 0;
-    std::filesystem::path output_dir = "out";
+  std::filesystem::path output_dir = "out";
+  std::vector<LineProbe> lines;
   double checkpoint_interval = 0;         // simulated seconds between checkpoints (0: none by time)
   double checkpoint_wall_interval = 600;  // wall seconds between checkpoints (0: none by wall time)
 };

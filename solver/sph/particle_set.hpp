@@ -13,6 +13,7 @@ struct ParticleSet {
   std::vector<double> rho, mass;
   std::vector<double> h;  // smoothing length, only from a run with an adaptive one (empty otherwise)
   std::vector<uint32_t> tag, id;
+  std::vector<std::vector<double>> conc;  // per species, per particle [kg/m^3] (empty without species)
 
   size_t size() const { return rho.size(); }
 

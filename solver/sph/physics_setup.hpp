@@ -11,6 +11,7 @@
 #include "physics/momentum.hpp"
 #include "physics/timestep.hpp"
 #include "sph/multiphase_setup.hpp"
+#include "sph/species_setup.hpp"
 
 namespace porosph {
 
@@ -22,6 +23,8 @@ struct PhaseSetup {
 struct WallGroupSetup {
   std::string name;
   double velocity[3] = {0, 0, 0};
+  uint32_t fixed_species = 0;       // bit s: the group holds species s at a value (else zero flux)
+  std::vector<double> fixed_value;  // that value per species
 };
 
 enum class Integrator {
@@ -53,6 +56,7 @@ struct PhysicsSetup {
   int verlet_reset = 40;
 
   MultiphaseSetup mp;
+  TransportSetup transport;  // species, decay chains, reactions, miscibility
 
   // The neighbour search radius: the kernel support 2h, or 2 h_max with an adaptive smoothing length.
   double support() const { return 2.0 * h_max(); }
@@ -65,9 +69,16 @@ struct PhysicsSetup {
     for (const auto& p : phases) B = std::max(B, p.c0 * p.c0 * p.rho0 / p.gamma);
     return B;
   }
+  // The largest sound speed sqrt(gamma B / rho0): a miscible species lighter than its phase lowers rho0.
   double max_c0() const {
     double c = 0;
-    for (const auto& p : phases) c = std::max(c, use_shared_B ? std::sqrt(p.gamma * shared_B() / p.rho0) : p.c0);
+    for (const auto& p : phases) {
+      const double B = use_shared_B ? shared_B() : p.c0 * p.c0 * p.rho0 / p.gamma;
+      double rho_min = p.rho0;
+      for (const auto& s : transport.species)
+        if (s.density > 0) rho_min = std::min(rho_min, s.density);
+      c = std::max(c, !use_shared_B && rho_min == p.rho0 ? p.c0 : std::sqrt(p.gamma * B / rho_min));
+    }
     return c;
   }
   double max_nu() const {

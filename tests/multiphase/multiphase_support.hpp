@@ -1,5 +1,5 @@
 #pragma once
-// Helpers of the multiphase tests: history.csv columns, per-phase sums over a frame.
+// Helpers of the multiphase tests: per-phase mass drift from history.csv, per-phase particles of a frame.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -7,14 +7,6 @@
 #include "support/test_support.hpp"
 
 namespace porosph::test {
-
-// Every row of history.csv as numbers, with the header's column names.
-struct History {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  size_t column(const std::string& name) const;
-};
-History read_history(const std::filesystem::path& out_dir);
 
 // Largest relative change of each phase's mass over the run (history.csv, first row against every row).
 double max_phase_mass_drift(const std::filesystem::path& out_dir);
