@@ -50,6 +50,10 @@ def main():
     ap.add_argument("--reuse", default="", help="comma-separated parts (2d, 3d, sessile) read from their csv files")
     ap.add_argument("--full-3d", action="store_true", help="3D drops at h/dp = 2 as well as 1.5 (about 4 times as long)")
     ap.add_argument("--full-sessile", action="store_true", help="sessile drops at h/dp = 3 as well as 2.5")
+    ap.add_argument("--large-3d", action="store_true",
+                    help="3D drops of 8 to 16 dp at h/dp = 1.5 and 2, run to t = 3 (boxes up to 42^3 particles: "
+                         "meant for --device cuda) instead of the 5 to 8 dp drops")
+    ap.add_argument("--device", default="cpu", help="porosph backend: cpu (default) or cuda")
     a = ap.parse_args()
     s_like, s_unlike = 0.05, 0.01
     dp = 0.01
@@ -67,6 +71,8 @@ def main():
             3: {1.5: [0.05, 0.06, 0.07, 0.08]}}
     if a.full_3d:  # h = 2 dp needs R >= 6 dp for an interior r < R - 2h: larger boxes
         plan[3][2.0] = [0.06, 0.07, 0.08, 0.09]
+    if a.large_3d:  # the 2D radii: an interior r < R - 2h of 4 dp or more and R/h >= 4
+        plan[3] = {1.5: [0.08, 0.10, 0.125, 0.16], 2.0: [0.08, 0.10, 0.125, 0.16]}
     if a.quick:
         plan = {2: {2.0: [0.08, 0.10, 0.125]}, 3: {}}
     ok = True
@@ -84,12 +90,12 @@ def main():
             for hr, radii in by_h.items():
                 h = hr * dp
                 for R in radii:
-                    end = (3.0 if R < 0.15 else 5.0) if dim == 2 else 1.0
+                    end = (3.0 if R < 0.15 else 5.0) if dim == 2 else 3.0 if a.large_3d else 1.0
                     case = drops.laplace_case(dim, dp, hr, R, s_like * scale, s_unlike * scale, end,
                                               margin=16 if dim == 2 else 10)
                     out = timed(f"{dim}D drop h/dp = {hr}, R = {R}",
                                 lambda: drops.run(a.porosph, os.path.join(a.work, f"laplace{dim}d_h{hr}_R{R}"), case,
-                                                  a.threads))
+                                                  a.threads, a.device))
                     Rm, jump, sd, speed = drops.laplace_jump(out, dim, dp, h, end / 2)
                     sigma_th = drops.k_theory(dim, dp, h) * (2 * s_like - 2 * s_unlike) * scale / 2
                     rows.append({"dim": dim, "h_over_dp": hr, "R_set": R, "R": Rm, "jump": jump, "jump_std": sd,
@@ -129,7 +135,8 @@ def main():
             s_wb = s_nb + math.cos(math.radians(deg)) * (s_like - s_unlike)
             case = drops.sessile_case(dp, hr, 0.12, s_like, s_unlike, s_wb, s_nb, 4.0, nu=0.001)
             out = timed(f"sessile h/dp = {hr}, Young {deg}",
-                        lambda: drops.run(a.porosph, os.path.join(a.work, f"sessile_h{hr}_{deg}"), case, a.threads))
+                        lambda: drops.run(a.porosph, os.path.join(a.work, f"sessile_h{hr}_{deg}"), case, a.threads,
+                                              a.device))
             theta, sd = drops.sessile_angle(out, dp, 2.0)
             srows.append({"h_over_dp": hr, "theta_young": deg, "s_wb": s_wb, "s_nb": s_nb, "theta": theta,
                           "theta_std": sd})
