@@ -12,12 +12,15 @@ log() { echo "== $*" | tee -a "$out/summary.txt"; }
 nvidia-smi --query-gpu=name,memory.total,clocks.max.sm,driver_version --format=csv | tee -a "$out/summary.txt"
 build=${BUILD:-build-gpu}
 tests_bin="$build/tests/validation_tests"
+mp_tests_bin="$build/tests/multiphase_tests"
+porosph="$build/solver/porosph"
 bench="$build/bench/porosph-bench"
 roofline="$build/bench/gpu-roofline"
 # PREBUILT=DIR: binaries built elsewhere for sm_90 (saves the build's device time); used if they start.
 if [ -n "${PREBUILT:-}" ] && LD_LIBRARY_PATH="$PREBUILT" "$PREBUILT/validation_tests" --gtest_list_tests >/dev/null 2>&1; then
   export LD_LIBRARY_PATH="$PREBUILT${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
   tests_bin="$PREBUILT/validation_tests" bench="$PREBUILT/porosph-bench" roofline="$PREBUILT/gpu-roofline"
+  mp_tests_bin="$PREBUILT/multiphase_tests" porosph="$PREBUILT/porosph"
   SKIP_BUILD=1
   log "using prebuilt binaries from $PREBUILT"
 fi
@@ -32,6 +35,9 @@ if [ "${SKIP_TESTS:-0}" != 1 ]; then
   log gpu tests
   "$tests_bin" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/gpu_tests.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/gpu_tests.log" | tee -a "$out/summary.txt"
+  log gpu multiphase tests
+  "$mp_tests_bin" --gtest_filter='*/cuda' >"$out/gpu_multiphase.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]" "$out/gpu_multiphase.log" | tee -a "$out/summary.txt"
   log compute-sanitizer
   for tool in ${SANITIZERS:-memcheck racecheck}; do
     compute-sanitizer --tool $tool --error-exitcode 9 "$tests_bin" \
@@ -53,3 +59,30 @@ log porous_channel2d
 "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
 log dambreak2d
 "$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+# CALIBRATE_3D=1: the 3D Young-Laplace calibration with drops of 8 to 16 dp (tutorials/pairwise-calibration
+# --large-3d) on the GPU; needs meshio (carried as a wheel in .whl/ when the machine lacks it).
+if [ "${CALIBRATE_3D:-0}" = 1 ]; then
+  log "pairwise calibration, 3D drops of 8-16 dp"
+  (cd tutorials/pairwise-calibration &&
+    PYTHONUNBUFFERED=1 python3 calibrate.py --porosph "$root/$porosph" --device cuda --large-3d --reuse 2d,sessile \
+      --work /tmp/calibration 2>&1 | tee -a "$out/summary.txt"
+    cp laplace_3d.csv calibration.json calibration.png "$out/" 2>/dev/null)
+fi
+# GPU restart: a run restarted from its mid-run checkpoint against the uninterrupted run (the issue asks
+# for the GPU tolerance; the CUDA backend sums each particle's neighbours in a fixed order, no atomics).
+if [ "${SKIP_TESTS:-0}" != 1 ]; then
+  log "gpu restart (couette, two-layer-poiseuille)"
+  for c in couette two-layer-poiseuille; do
+    r=/tmp/gpu-restart-$c
+    rm -rf "$r" && mkdir -p "$r"
+    a=(--device cuda --set output.checkpoint_interval=0.05 --set time.end=0.1 --set "time.output_times=[0.05, 0.1]" --quiet)
+    "$porosph" run "tutorials/$c" "${a[@]}" --output "$r/full" &&
+      cp -r "$r/full" "$r/resumed" && rm -f "$r/resumed/particles_0002.vtu" &&
+      "$porosph" run "tutorials/$c" "${a[@]}" --output "$r/resumed" --restart "$r/resumed/checkpoint.prev.bin"
+    if cmp -s "$r/full/particles_0002.vtu" "$r/resumed/particles_0002.vtu"; then
+      echo "gpu restart $c: particles_0002.vtu identical (bit for bit)" | tee -a "$out/summary.txt"
+    else
+      echo "gpu restart $c: particles_0002.vtu DIFFERS" | tee -a "$out/summary.txt"
+    fi
+  done
+fi
