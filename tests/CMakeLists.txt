@@ -57,8 +57,7 @@ add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*:Bac
 set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
 
 # Multiphase (pairwise forces, shifting, adaptive h, density ratios): its own executable, labels
-# validation (cpu, cpufloat) and gpu (cuda). OMP_WAIT_POLICY=passive: on a shared, loaded machine
-# OpenMP's spinning barriers otherwise slow two-thread runs tens of times.
+# validation (cpu, cpufloat) and gpu (cuda).
 add_executable(multiphase_tests
   multiphase/multiphase_support.cpp
   multiphase/test_two_layer.cpp
@@ -68,7 +67,7 @@ add_executable(multiphase_tests
   multiphase/test_adaptive_h.cpp)
 target_link_libraries(multiphase_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME multiphase COMMAND multiphase_tests --gtest_filter=*/cpu*:-*/cuda)
-set_tests_properties(multiphase PROPERTIES LABELS validation TIMEOUT 900 ENVIRONMENT OMP_WAIT_POLICY=passive)
+set_tests_properties(multiphase PROPERTIES LABELS validation TIMEOUT 900)
 add_test(NAME gpu_multiphase COMMAND multiphase_tests --gtest_filter=*/cuda)
 set_tests_properties(gpu_multiphase PROPERTIES LABELS gpu TIMEOUT 900)
 add_executable(multiphase_unit_tests multiphase/test_units.cpp)
@@ -103,3 +102,9 @@ add_test(NAME foam_permeability COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT
                                         $<TARGET_FILE:porosph> $<TARGET_FILE:sphToFoam>)
 set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability PROPERTIES LABELS foam SKIP_RETURN_CODE 77
                                                                                    TIMEOUT 600)
+
+# Every test of this folder: on a shared, loaded machine (CI's 2 cores, a helper's build beside) OpenMP's
+# spinning barriers slow two-thread runs tens of times (a 400-particle restart case took minutes); passive
+# waiting costs a few microseconds per barrier.
+get_property(porosph_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${porosph_tests} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=passive)
