@@ -1,21 +1,24 @@
 #!/usr/bin/env bash
 # Everything the GPU machine runs in one go (device time is scarce): build, GPU tests, compute-sanitizer,
-# the card's two ceilings, and the benchmarks of bench/RESULTS.md. Logs go to $OUT (or ./gpu-logs).
-# Header-only dependencies and GoogleTest's source come from .deps/ (see bench/README.md).
+# a GPU restart check, the card's two ceilings and the benchmarks of bench/RESULTS.md; optionally the 3D
+# pairwise calibration and multiphase tutorials at resolutions too costly for 2 cores. Logs go to $OUT
+# (or ./gpu-logs). Header-only dependencies and GoogleTest's source come from .deps/ (bench/README.md).
+# SECTIONS picks and orders the parts (default: tests sanitizers restart bench); each part is cut off
+# after its time in seconds (TIME_<part>) so that one slow part cannot take the others' results with it.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${OUT:-$root/gpu-logs}
 mkdir -p "$out"
 cd "$root"
 export POROSPH_SOURCE_DIR="$root"
-log() { echo "== $*" | tee -a "$out/summary.txt"; }
+log() { echo "== $* ($(date +%T))" | tee -a "$out/summary.txt"; }
 nvidia-smi --query-gpu=name,memory.total,clocks.max.sm,driver_version --format=csv | tee -a "$out/summary.txt"
 build=${BUILD:-build-gpu}
 tests_bin="$build/tests/validation_tests"
 mp_tests_bin="$build/tests/multiphase_tests"
-porosph="$build/solver/porosph"
 bench="$build/bench/porosph-bench"
 roofline="$build/bench/gpu-roofline"
+porosph="$build/solver/porosph"
 # PREBUILT=DIR: binaries built elsewhere for sm_90 (saves the build's device time); used if they start.
 if [ -n "${PREBUILT:-}" ] && LD_LIBRARY_PATH="$PREBUILT" "$PREBUILT/validation_tests" --gtest_list_tests >/dev/null 2>&1; then
   export LD_LIBRARY_PATH="$PREBUILT${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
@@ -28,49 +31,32 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
   log build
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 \
     -DCMAKE_PREFIX_PATH="$root/.deps/root/usr" -DPOROSPH_GTEST_SOURCE="$root/.deps/googletest" >"$out/build.log" 2>&1 &&
-    cmake --build "$build" -j "$(nproc)" --target porosph-bench gpu-roofline validation_tests \
+    cmake --build "$build" -j "$(nproc)" --target porosph-bench gpu-roofline validation_tests multiphase_tests porosph \
       >>"$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
 fi
-if [ "${SKIP_TESTS:-0}" != 1 ]; then
+case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
+
+part_tests() {
   log gpu tests
   "$tests_bin" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/gpu_tests.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/gpu_tests.log" | tee -a "$out/summary.txt"
   log gpu multiphase tests
   "$mp_tests_bin" --gtest_filter='*/cuda' >"$out/gpu_multiphase.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]" "$out/gpu_multiphase.log" | tee -a "$out/summary.txt"
+}
+
+part_sanitizers() {
   log compute-sanitizer
   for tool in ${SANITIZERS:-memcheck racecheck}; do
     compute-sanitizer --tool $tool --error-exitcode 9 "$tests_bin" \
       --gtest_filter='Backends/RestBox.*/cuda' >"$out/sanitizer_$tool.log" 2>&1
     echo "$tool exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_$tool.log" | tail -1)" | tee -a "$out/summary.txt"
   done
-fi
-log roofline
-"$roofline" | tee -a "$out/summary.txt"
-for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
-  log "dambreak3d dp=$dp"
-  "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp 2>&1 |
-    tee -a "$out/summary.txt"
-done
-log "dambreak3d dp=0.0035, cells of half a support"
-"$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach 2 2>&1 |
-  tee -a "$out/summary.txt"
-log porous_channel2d
-"$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
-log dambreak2d
-"$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
-# CALIBRATE_3D=1: the 3D Young-Laplace calibration with drops of 8 to 16 dp (tutorials/pairwise-calibration
-# --large-3d) on the GPU; needs meshio (carried as a wheel in .whl/ when the machine lacks it).
-if [ "${CALIBRATE_3D:-0}" = 1 ]; then
-  log "pairwise calibration, 3D drops of 8-16 dp"
-  (cd tutorials/pairwise-calibration &&
-    PYTHONUNBUFFERED=1 python3 calibrate.py --porosph "$root/$porosph" --device cuda --large-3d --reuse 2d,sessile \
-      --work /tmp/calibration 2>&1 | tee -a "$out/summary.txt"
-    cp laplace_3d.csv calibration.json calibration.png "$out/" 2>/dev/null)
-fi
-# GPU restart: a run restarted from its mid-run checkpoint against the uninterrupted run (the issue asks
-# for the GPU tolerance; the CUDA backend sums each particle's neighbours in a fixed order, no atomics).
-if [ "${SKIP_TESTS:-0}" != 1 ]; then
+}
+
+# A run restarted from its mid-run checkpoint against the uninterrupted run (the issue asks for the GPU's
+# tolerance; the CUDA backend sums each particle's neighbours in a fixed order, without atomics).
+part_restart() {
   log "gpu restart (couette, two-layer-poiseuille)"
   for c in couette two-layer-poiseuille; do
     r=/tmp/gpu-restart-$c
@@ -85,4 +71,59 @@ if [ "${SKIP_TESTS:-0}" != 1 ]; then
       echo "gpu restart $c: particles_0002.vtu DIFFERS" | tee -a "$out/summary.txt"
     fi
   done
-fi
+}
+
+part_bench() {
+  log roofline
+  "$roofline" | tee -a "$out/summary.txt"
+  for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
+    log "dambreak3d dp=$dp"
+    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp 2>&1 |
+      tee -a "$out/summary.txt"
+  done
+  log "dambreak3d dp=0.0035, cells of half a support"
+  "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach 2 2>&1 |
+    tee -a "$out/summary.txt"
+  log porous_channel2d
+  "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+  log dambreak2d
+  "$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+}
+
+# The 3D Young-Laplace calibration with drops of 8 to 16 dp (tutorials/pairwise-calibration --large-3d).
+part_calibration() {
+  log "pairwise calibration, 3D drops of 8-16 dp"
+  (cd tutorials/pairwise-calibration &&
+    PYTHONUNBUFFERED=1 ${PYTHON:-python3} calibrate.py --porosph "$porosph" --device cuda --large-3d \
+      --reuse 2d,sessile --work /tmp/calibration 2>&1 | tee -a "$out/summary.txt"
+    cp laplace_3d.csv calibration.json calibration.png "$out/" 2>/dev/null)
+}
+
+# Multiphase tutorials at finer spacings than 2 cores allow (MP_DAMBREAK_DPS, MP_BATCHELOR_DPS, MP_HYSING_DP).
+part_tutorials() {
+  export POROSPH="$porosph" PYTHON=${PYTHON:-python3}
+  for dp in ${MP_DAMBREAK_DPS:-0.005 0.0025}; do
+    log "dambreak-two-phase DP=$dp"
+    (cd tutorials/dambreak-two-phase && DP=$dp ./Allrun --device cuda --quiet 2>&1 | tail -4 | tee -a "$out/summary.txt"
+      cp front.png "$out/front-$dp.png"; cp phases.png "$out/phases-$dp.png")
+  done
+  for dp in ${MP_BATCHELOR_DPS:-0.005}; do
+    log "rising-bubble HYSING_DP=${MP_HYSING_DP:-0.0125} BATCHELOR_DP=$dp"
+    (cd tutorials/rising-bubble && HYSING_DP=${MP_HYSING_DP:-0.0125} BATCHELOR_DP=$dp ./Allrun --device cuda --quiet 2>&1 |
+      tail -8 | tee -a "$out/summary.txt"
+      cp hysing.png "$out/hysing-${MP_HYSING_DP:-0.0125}.png"; cp batchelor.png "$out/batchelor-$dp.png")
+  done
+}
+
+for part in ${SECTIONS:-tests sanitizers restart bench}; do
+  limit_var="TIME_$part"
+  limit=${!limit_var:-0}
+  if [ "$limit" -gt 0 ]; then
+    export -f log "part_$part"
+    export out tests_bin mp_tests_bin bench roofline porosph root
+    timeout "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
+  else
+    "part_$part"
+  fi
+done
+log done

@@ -10,4 +10,4 @@ if [ -z "${POROSPH:-}" ]; then
   echo "porosph not found: build it first (see README.md) or set POROSPH" >&2
   exit 2
 fi
-PYTHON=/usr/bin/python3  # Debian's interpreter: it sees python3-meshio, -numpy, -matplotlib
+PYTHON=${PYTHON:-/usr/bin/python3}  # Debian's interpreter: it sees python3-meshio, -numpy, -matplotlib
