@@ -13,13 +13,13 @@ int main(int argc, char** argv) {
   using namespace porosph;
   CLI::App app{"porosph-bench: particle-steps per second of a case"};
   std::string case_dir, device = "cpu";
-    int threads = 0, steps = 200, warmup = 20, reach = 0;
+  int threads = 0, steps = 200, warmup = 20, reach = 0;
   std::vector<std::string> overrides;
   app.add_option("CASE", case_dir, "case directory or case.toml")->required();
   app.add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda", "cpu-float"}));
   app.add_option("--threads", threads, "CPU threads (0: all)");
   app.add_option("--steps", steps, "timed steps");
-    app.add_option("--warmup", warmup, "untimed steps first");
+  app.add_option("--warmup", warmup, "untimed steps first");
   app.add_option("--reach", reach, "neighbour cells per support, 1 or 2 (0: the backend's default)");
   app.add_option("--set", overrides, "override a case value (section.key=value)")
       ->type_size(1)

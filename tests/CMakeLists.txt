@@ -108,3 +108,6 @@ set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability PROPERT
 # waiting costs a few microseconds per barrier.
 get_property(porosph_tests DIRECTORY PROPERTY TESTS)
 set_property(TEST ${porosph_tests} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=passive)
+
+add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/format.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)

@@ -28,7 +28,7 @@ int run_command(const std::string& case_dir, const std::vector<std::string>& ove
   } catch (const BackendUnavailable& e) {
     std::fprintf(stderr, "porosph: %s\n", e.what());
     return exit_code::no_device;
-    } catch (const Interrupted& e) {
+  } catch (const Interrupted& e) {
     std::fprintf(stderr, "\nporosph: %s\n", e.what());
     return 128 + e.signal();
   } catch (const SimulationError& e) {
@@ -59,7 +59,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   auto* run = app.add_subcommand("run", "run a case directory (or a case.toml file)");
   run->add_option("CASE", case_dir, "case directory holding case.toml, or the file itself")->required();
-  run->add_option("--device", opt.device, "backend: cpu or cuda (default: the case's [case].device, else cpu); cpu-float runs the GPU's float storage on the CPU, for testing")
+  run->add_option("--device", opt.device,
+                  "backend: cpu or cuda (default: the case's [case].device, else cpu); cpu-float runs the GPU's float "
+                  "storage on the CPU, for testing")
       ->check(CLI::IsMember({"cpu", "cuda", "cpu-float"}));
   run->add_option("--threads", opt.threads, "CPU threads (default: the case's, else all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -68,7 +70,7 @@ int main(int argc, char** argv) {
       ->type_size(1)
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-    std::string restart;
+  std::string restart;
   auto* restart_opt = run->add_option("--restart", restart,
                                       "continue from a checkpoint (default: OUTPUT/checkpoint.bin; "
                                       "OUTPUT/checkpoint.prev.bin is the one before)")
@@ -87,7 +89,7 @@ int main(int argc, char** argv) {
     app.exit(e);
     return porosph::exit_code::usage;
   }
-    if (run->parsed()) {
+  if (run->parsed()) {
     if (restart_opt->count()) opt.restart = std::filesystem::path(restart);
     return run_command(case_dir, overrides, opt);
   }

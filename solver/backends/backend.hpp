@@ -24,7 +24,7 @@ class Backend {
   virtual void download(ParticleSet& ps) = 0;
   virtual void enable_timing(bool on) = 0;  // per-stage timing (synchronises; benchmarks only)
   virtual StageTimes stage_times() const = 0;
-    virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
+  virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
   virtual StepperState save_state() = 0;    // everything a checkpoint needs, in the backend's order
   virtual void restore_state(const StepperState& s) = 0;
 };
@@ -38,7 +38,7 @@ class BackendUnavailable : public std::runtime_error {
 struct BackendOptions {
   std::string device = "cpu";  // cpu | cuda | cpu-float (the GPU's storage and precision on the CPU, for tests)
   int threads = 0;             // CPU threads, 0: OpenMP default
-    int gpu = 0;                 // CUDA device index
+  int gpu = 0;                 // CUDA device index
   int reach = 0;               // neighbour cells per support (1 or 2); 0: the backend's default
 };
 

@@ -26,7 +26,7 @@ class StepperBackend final : public Backend {
   void download(ParticleSet& ps) override { stepper_.download(ps); }
   void enable_timing(bool on) override { stepper_.enable_timing(on); }
   StageTimes stage_times() const override { return stepper_.stage_times(); }
-    size_t memory_bytes() const override { return exec_->allocated_bytes(); }
+  size_t memory_bytes() const override { return exec_->allocated_bytes(); }
   StepperState save_state() override { return stepper_.save_state(); }
   void restore_state(const StepperState& s) override { stepper_.restore_state(s); }
 

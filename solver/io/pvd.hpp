@@ -10,7 +10,7 @@ namespace porosph {
 class PvdSeries {
  public:
   explicit PvdSeries(std::filesystem::path path) : path_(std::move(path)) {}
-    void add(double time, const std::string& file_name);  // file_name relative to the .pvd's folder
+  void add(double time, const std::string& file_name);  // file_name relative to the .pvd's folder
   // A restarted run: the entries its checkpoint recorded (rewrites the file, dropping later ones).
   void restore(const std::vector<std::pair<double, std::string>>& entries);
   const std::vector<std::pair<double, std::string>>& entries() const { return entries_; }
@@ -18,7 +18,7 @@ class PvdSeries {
 
  private:
   std::filesystem::path path_;
-    std::vector<std::pair<double, std::string>> entries_;
+  std::vector<std::pair<double, std::string>> entries_;
   void write() const;
 };
 

@@ -326,7 +326,8 @@ VtuData read_vtu(const std::filesystem::path& path) {
     arr.name = a.count("Name") ? a["Name"] : "";
     if (!parse_type(a["type"], arr.type))
       throw fail("array '" + arr.name + "' has unsupported type '" + a["type"] + "'");
-    const auto comps = a.count("NumberOfComponents") ? parse_count(a["NumberOfComponents"]) : std::optional<uint64_t>(1);
+    const auto comps =
+        a.count("NumberOfComponents") ? parse_count(a["NumberOfComponents"]) : std::optional<uint64_t>(1);
     if (!comps || *comps < 1 || *comps > 64) throw fail("array '" + arr.name + "' has an invalid NumberOfComponents");
     arr.components = static_cast<int>(*comps);
     const uint64_t want = npoints * static_cast<uint64_t>(arr.components) * type_size(arr.type);
@@ -337,13 +338,15 @@ VtuData read_vtu(const std::filesystem::path& path) {
       if (!off) throw fail("array '" + arr.name + "' has an invalid offset");
       const size_t at = base + *off;
       const size_t hs = header64 ? 8 : 4;
-      if (*off > text.size() || at + hs > text.size()) throw fail("array '" + arr.name + "' lies past the end of the file (truncated?)");
+      if (*off > text.size() || at + hs > text.size())
+        throw fail("array '" + arr.name + "' lies past the end of the file (truncated?)");
       uint64_t nbytes = 0;
       std::memcpy(&nbytes, text.data() + at, hs);
       if (nbytes != want)
         throw fail("array '" + arr.name + "' holds " + std::to_string(nbytes) + " bytes, expected " +
                    std::to_string(want));
-      if (nbytes > text.size() || at + hs + nbytes > text.size()) throw fail("array '" + arr.name + "' is cut short (truncated file)");
+      if (nbytes > text.size() || at + hs + nbytes > text.size())
+        throw fail("array '" + arr.name + "' is cut short (truncated file)");
       arr.bytes.assign(text.begin() + static_cast<std::ptrdiff_t>(at + hs),
                        text.begin() + static_cast<std::ptrdiff_t>(at + hs + nbytes));
     } else if (format == "ascii") {

@@ -19,9 +19,9 @@ struct CellGrid {
   // true: rel = position - corner of its cell (precise in float: the GPU); false: rel = position - domain
   // origin (double on the CPU), which lets a row of adjacent cells be swept as one index range.
   bool cell_relative;
-    uint32_t total_cells;    // cells in the grid
+  uint32_t total_cells;  // cells in the grid
 
-    PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
+  PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
 
   // Sort keys: a fluid particle's key is its cell index, a wall's is its cell index + total_cells, so
   // that after sorting all fluid particles precede all walls (GPU warps then hold one kind and the fluid

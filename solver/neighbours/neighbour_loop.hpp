@@ -41,7 +41,8 @@ PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key
         shift[1] = -static_cast<Real>(dy) * g.cell_size_r[1];
         if constexpr (D == 3) shift[D - 1] = -static_cast<Real>(dz) * g.cell_size_r[D - 1];
         const uint32_t key = static_cast<uint32_t>(x) +
-                             static_cast<uint32_t>(nx) * (static_cast<uint32_t>(y) + static_cast<uint32_t>(ny) * static_cast<uint32_t>(z));
+                             static_cast<uint32_t>(nx) *
+                                 (static_cast<uint32_t>(y) + static_cast<uint32_t>(ny) * static_cast<uint32_t>(z));
         visit(key, shift);
       }
     }
@@ -61,7 +62,7 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
   if (g.cell_relative)
 #endif
   {
-        for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
+    for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
       for (int block = 0; block < 2; ++block, k += T) {
         const uint32_t end = cell_end[k];
         for (uint32_t j = cell_start[k]; j < end; ++j) visit(j, shift);
@@ -118,7 +119,7 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
       }
       for (int sgm = 0; sgm < nseg; ++sgm) {
         shift[0] = seg_shift[sgm];
-                n[0] = seg_lo[sgm];
+        n[0] = seg_lo[sgm];
         const uint32_t k0 = g.key_of(n);
         n[0] = seg_hi[sgm];
         const uint32_t k1 = g.key_of(n);

@@ -14,7 +14,8 @@ class StopSignals {
   int received() const;  // the signal number, or 0
 
  private:
-  struct sigaction old_int_ {}, old_term_{};
+  struct sigaction old_int_ {
+  }, old_term_{};
 };
 
 }  // namespace porosph

@@ -13,7 +13,7 @@ struct RunOptions {
   std::string device;                // empty: the case's choice
   int threads = -1;                  // -1: the case's choice
   std::filesystem::path output_dir;  // empty: the case's choice
-    bool quiet = false;
+  bool quiet = false;
   // Continue from a checkpoint: an empty path means <output>/checkpoint.bin.
   std::optional<std::filesystem::path> restart;
 };

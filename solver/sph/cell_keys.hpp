@@ -13,11 +13,11 @@ PSPH_HD void bin_point(const CellGrid<D, Real>& g, double x[D], bool wall, uint3
   for (int d = 0; d < D; ++d) x[d] = g.wrap(x[d], d);
   int c[D];
   if (!g.cell_of(x, c)) {
-        key = g.lost_key();  // sorts last, seen by nobody, counted as lost
+    key = g.lost_key();  // sorts last, seen by nobody, counted as lost
     for (int d = 0; d < D; ++d) rel[d] = Real(0);
     return;
   }
-    key = g.sort_key(g.key_of(c), wall);
+  key = g.sort_key(g.key_of(c), wall);
   for (int d = 0; d < D; ++d) rel[d] = static_cast<Real>(x[d] - g.rel_origin(c[d], d));
 }
 
@@ -36,7 +36,7 @@ struct CellKeyFunctor {
   // to the cell it is in now; rel is re-expressed from that cell's corner (exact: it only loses whole
   // cells), and a periodic index wraps.
   PSPH_HD void rebin(uint32_t i) const {
-        const uint32_t k = p.key[i];
+    const uint32_t k = p.key[i];
     if (k == p.grid.lost_key()) return;  // lost particles stay lost
     const bool wall = k >= p.grid.total_cells;
     int c[D];
@@ -52,7 +52,7 @@ struct CellKeyFunctor {
         }
         int shift = static_cast<int>(floor(static_cast<double>(r) * p.grid.inv_cell_size[d]));
         r -= static_cast<Real>(shift) * cs;
-        if (r < Real(0)) r += cs, --shift;   // rounding at the cell edges
+        if (r < Real(0)) r += cs, --shift;  // rounding at the cell edges
         if (r >= cs) r -= cs, ++shift;
         c[d] += shift;
         if (p.grid.periodic(d)) {
@@ -64,7 +64,7 @@ struct CellKeyFunctor {
         p.rel[d][i] = r;
       }
     }
-        p.key[i] = inside ? p.grid.sort_key(p.grid.key_of(c), wall) : p.grid.lost_key();
+    p.key[i] = inside ? p.grid.sort_key(p.grid.key_of(c), wall) : p.grid.lost_key();
   }
 
   // Absolute storage (CPU, double): wrap, bin, and derive rel from the domain origin.
@@ -72,7 +72,7 @@ struct CellKeyFunctor {
     double x[D];
     Real r[D];
     for (int d = 0; d < D; ++d) x[d] = p.pos[d][i];
-        bin_point(p.grid, x, Tag::is_wall(p.tag[i]), p.key[i], r);
+    bin_point(p.grid, x, Tag::is_wall(p.tag[i]), p.key[i], r);
     for (int d = 0; d < D; ++d) {
       p.pos[d][i] = x[d];
       p.rel[d][i] = r[d];

@@ -20,9 +20,9 @@ struct ParticleView {
   Real* drho;      // drho/dt from the last interaction pass
   Real* mass;
   Real* ref_volume;  // V0 = m/rho0, constant per particle, when a species is miscible (else null: phase rho0)
-  uint32_t* tag;  // Tag: kind, phase, group
-  uint32_t* key;  // cell key (sorted)
-  uint32_t* id;   // stable particle id
+  uint32_t* tag;     // Tag: kind, phase, group
+  uint32_t* key;     // cell key (sorted)
+  uint32_t* id;      // stable particle id
   const uint32_t* cell_start;
   const uint32_t* cell_end;
   CellGrid<D, Real> grid;

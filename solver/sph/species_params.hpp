@@ -20,8 +20,8 @@ struct SpeciesParams {
   Real D[kMaxSpecies][kMaxPhases];  // diffusivity per species and phase
   int n_reactions;                  // the case's reactions and one per decaying species
   ReactionParams<Real> reaction[kMaxReactions];
-  MiscibleLaw<Real> miscible;       // species that drive the reference density and mass
-  uint32_t wall_fixed[kMaxGroups];  // per wall group, bit s: species s held at a value (else zero flux)
+  MiscibleLaw<Real> miscible;                // species that drive the reference density and mass
+  uint32_t wall_fixed[kMaxGroups];           // per wall group, bit s: species s held at a value (else zero flux)
   Real wall_value[kMaxGroups][kMaxSpecies];  // that value
 };
 

@@ -7,7 +7,7 @@ namespace porosph {
 
 struct StepStats {
   double v_max2 = 0, a_max2 = 0;
-    double rho_min = 1e300, rho_max = -1e300;  // density over the phase's reference density
+  double rho_min = 1e300, rho_max = -1e300;  // density over the phase's reference density
   uint32_t rho_min_id = 0, rho_max_id = 0;
   uint32_t non_finite = 0;  // fluid particles with NaN/Inf in position, velocity or density
   uint32_t lost = 0;        // particles outside the grid in a non-periodic direction
@@ -17,7 +17,7 @@ struct StepStats {
     StepStats r;
     r.v_max2 = a.v_max2 > b.v_max2 ? a.v_max2 : b.v_max2;
     r.a_max2 = a.a_max2 > b.a_max2 ? a.a_max2 : b.a_max2;
-        const bool amin = a.rho_min < b.rho_min || (a.rho_min == b.rho_min && a.rho_min_id < b.rho_min_id);
+    const bool amin = a.rho_min < b.rho_min || (a.rho_min == b.rho_min && a.rho_min_id < b.rho_min_id);
     const bool amax = a.rho_max > b.rho_max || (a.rho_max == b.rho_max && a.rho_max_id < b.rho_max_id);
     r.rho_min = amin ? a.rho_min : b.rho_min;
     r.rho_min_id = amin ? a.rho_min_id : b.rho_min_id;

@@ -33,14 +33,13 @@ struct WallPassFunctor {
     const V ri = ParticleView<D, Real>::load(p.rel, i);
     AdamiWallSums<Real, D> sums;
     const Real h_i = s.mp.variable_h ? p.hsml[i] : s.h;
-    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.search2, i,
-                              [&](uint32_t j, const V& rij, Real r2) {
-                                const uint32_t tj = p.tag[j];
-                                if (!Tag::is_fluid(tj)) return;
-                                const Real w = pair_kernel(s, h_i, p.hsml, j, r2).w.w(r2);
-                                sums.add(w, fluid_pressure(p, s, j, tj), ParticleView<D, Real>::load(p.vel, j),
-                                         p.rho[j], rij);
-                              });
+    for_each_neighbour_within(
+        p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.search2, i, [&](uint32_t j, const V& rij, Real r2) {
+          const uint32_t tj = p.tag[j];
+          if (!Tag::is_fluid(tj)) return;
+          const Real w = pair_kernel(s, h_i, p.hsml, j, r2).w.w(r2);
+          sums.add(w, fluid_pressure(p, s, j, tj), ParticleView<D, Real>::load(p.vel, j), p.rho[j], rij);
+        });
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;
     V v_ghost;

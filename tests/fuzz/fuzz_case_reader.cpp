@@ -18,9 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     std::filesystem::create_directories(d);
     return d;
   }();
-  {
-    std::ofstream(dir / "case.toml", std::ios::binary).write(reinterpret_cast<const char*>(data), size);
-  }
+  { std::ofstream(dir / "case.toml", std::ios::binary).write(reinterpret_cast<const char*>(data), size); }
   try {
     const porosph::CaseConfig c = porosph::read_case(dir);
     // Building particles is part of reading a case; keep fuzzed cases small enough to build.

@@ -114,7 +114,7 @@ TEST(SpeciesReader, SpeciesReactionsAndProbesRead) {
   ASSERT_EQ(c.lines.size(), 1u);
   EXPECT_EQ(c.lines[0].points, 11);
   EXPECT_DOUBLE_EQ(c.lines[0].to[1], 1.0);
-  EXPECT_DOUBLE_EQ(c.checkpoint_interval, 0.05);  // [output] holds both the checkpoint keys and the probes
+  EXPECT_DOUBLE_EQ(c.checkpoint_interval, 0.05);          // [output] holds both the checkpoint keys and the probes
   EXPECT_EQ(c.physics.groups[0].fixed_species, 1u << 1);  // the wall holds B
 
   // particles: concentrations per region, the miscible mass follows (phi = 1/2: rho0 = 900)

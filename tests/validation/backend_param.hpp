@@ -18,7 +18,7 @@ class OnBackend : public ::testing::TestWithParam<std::string> {
 
 }  // namespace porosph::test
 
-#define POROSPH_ALL_BACKENDS(Suite)                                                                     \
-  INSTANTIATE_TEST_SUITE_P(Backends, Suite,                                                                  \
+#define POROSPH_ALL_BACKENDS(Suite)                                                                             \
+  INSTANTIATE_TEST_SUITE_P(Backends, Suite,                                                                     \
                            ::testing::Values(std::string("cpu"), std::string("cpufloat"), std::string("cuda")), \
                            [](const ::testing::TestParamInfo<std::string>& i) { return i.param; })

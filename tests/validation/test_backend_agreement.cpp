@@ -1,7 +1,7 @@
 // The float backends against the double CPU backend on the same case and the same number of steps:
 // Poiseuille start-up at test resolution, velocities compared particle by particle (by id).
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include <cstdio>
 
@@ -17,8 +17,7 @@ namespace {
 // Relative L2 difference of u after `steps` fixed steps of a channel case on two backends.
 double velocity_difference(const std::string& tutorial, const std::string& a, const std::string& b, int steps,
                            double* mass_drift_b) {
-  const CaseConfig cfg =
-      read_case(source_root() / "tutorials" / tutorial, {"particles.dp=5e-5", "time.dt=1.5e-5"});
+  const CaseConfig cfg = read_case(source_root() / "tutorials" / tutorial, {"particles.dp=5e-5", "time.dt=1.5e-5"});
   const ParticleSet ps = build_particles(cfg);
   ParticleSet out[2];
   const std::string dev[2] = {a, b};
@@ -48,7 +47,8 @@ double velocity_difference(const std::string& tutorial, const std::string& a, co
 TEST(BackendAgreement, CpuFloatMatchesCpuDouble) {
   double drift = 0;
   const double diff = velocity_difference("poiseuille", "cpu", "cpu-float", 1000, &drift);
-  std::printf("    cpu-float vs cpu after 1000 steps: relative L2 difference of v %.3e, mass drift %.1e\n", diff, drift);
+  std::printf("    cpu-float vs cpu after 1000 steps: relative L2 difference of v %.3e, mass drift %.1e\n", diff,
+              drift);
   EXPECT_LT(diff, 1e-5);
   EXPECT_EQ(drift, 0.0);  // particle masses never change
 }

@@ -1,8 +1,8 @@
 // The tutorials at the seed's resolution (50 particles across) on the GPU's float build: relative L2
 // error of u_x(y) <= 1 % at every output time. Too slow for a CPU test run (a minute each); the CPU
 // figures come from the tutorials' Allrun.
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include <cstdio>
 

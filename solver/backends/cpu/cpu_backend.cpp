@@ -14,8 +14,10 @@ std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int t
   if (reach == 0) reach = 1;
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu-float (OpenMP, " + std::to_string(exec->threads()) + " threads, float, GPU storage)";
-  if (setup.dim == 2) return std::make_unique<StepperBackend<2, float, OmpExec>>(std::move(exec), setup, desc, reach, true);
-  if (setup.dim == 3) return std::make_unique<StepperBackend<3, float, OmpExec>>(std::move(exec), setup, desc, reach, true);
+  if (setup.dim == 2)
+    return std::make_unique<StepperBackend<2, float, OmpExec>>(std::move(exec), setup, desc, reach, true);
+  if (setup.dim == 3)
+    return std::make_unique<StepperBackend<3, float, OmpExec>>(std::move(exec), setup, desc, reach, true);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 

@@ -26,8 +26,10 @@ std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, i
   cuda_check(cudaGetDeviceProperties(&prop, gpu), "cudaGetDeviceProperties");
   const std::string desc = std::string("cuda (") + prop.name + ", float)";
   using R = float;
-  if (setup.dim == 2) return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, reach, true);
-  if (setup.dim == 3) return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc, reach, true);
+  if (setup.dim == 2)
+    return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, reach, true);
+  if (setup.dim == 3)
+    return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc, reach, true);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 
