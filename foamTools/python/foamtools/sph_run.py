@@ -8,6 +8,7 @@ that is, the fluid particles' volume-weighted mean velocity times the porosity s
 """
 
 import os
+import shutil
 import sys
 import tomllib
 
@@ -15,11 +16,12 @@ import numpy as np
 
 _common = os.path.join(os.path.dirname(__file__), "..", "..", "..", "tutorials", "common")
 sys.path.insert(0, os.path.abspath(_common))
-from porosph_results import Frame, series  # noqa: E402
+from porosph_results import Frame, series  # noqa: E402,F401 (re-exported for the drivers)
+from porosph_results import history as history_columns  # noqa: E402,F401
 
 
 class SphCase:
-    """The physical set-up of case.toml: dimension, domain, dp, first phase's nu and rho0, gravity."""
+    """The physical set-up of case.toml: dimension, domain, dp, first phase's nu and rho0, gravity, species' D."""
 
     def __init__(self, case, overrides=()):
         path = case if case.endswith(".toml") else os.path.join(case, "case.toml")
@@ -42,6 +44,9 @@ class SphCase:
         phase = d["phases"][0]
         self.nu = float(phase.get("nu", 0.0))
         self.rho0 = float(phase["rho0"])
+        self.rho0_by_phase = [float(ph["rho0"]) for ph in d["phases"]]  # by the outputs' phase index
+        # species name -> D (a per-phase table stays a dict of phase name -> D)
+        self.species = {s["name"]: s.get("D", 0.0) for s in d.get("species", [])}
         g = d.get("physics", {}).get("gravity", [0.0] * self.dim)
         self.gravity = np.array(list(g) + [0.0] * (3 - len(g)), dtype=float)
 
@@ -69,3 +74,12 @@ def history(out_dir, measure):
 def latest(out_dir):
     t, path = series(out_dir)[-1]
     return t, path
+
+
+def find_sph_to_foam(driver):
+    """sphToFoam: $SPHTOFOAM, the build tree's, or the one on PATH; `driver` names the caller in the error."""
+    build = os.path.join(os.path.dirname(__file__), "..", "..", "..", "build", "foamTools", "sphToFoam")
+    for p in (os.environ.get("SPHTOFOAM"), build, shutil.which("sphToFoam")):
+        if p and os.path.isfile(p) and os.access(p, os.X_OK):
+            return os.path.abspath(p)
+    raise SystemExit(f"{driver}: sphToFoam not found: build it (README.md) or set SPHTOFOAM")
