@@ -81,5 +81,7 @@ add_test(NAME foam_sph_to_foam COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_
                                        $<TARGET_FILE:sphToFoam>)
 add_test(NAME foam_permeability COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/permeability.py
                                         $<TARGET_FILE:porosph> $<TARGET_FILE:sphToFoam>)
-set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability PROPERTIES LABELS foam SKIP_RETURN_CODE 77
-                                                                                   TIMEOUT 600)
+add_test(NAME foam_transport COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/transport.py
+                                      $<TARGET_FILE:porosph> $<TARGET_FILE:sphToFoam>)
+set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability foam_transport PROPERTIES LABELS foam
+                                                                                   SKIP_RETURN_CODE 77 TIMEOUT 600)
