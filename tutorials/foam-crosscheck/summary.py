@@ -22,6 +22,7 @@ def main():
     ap.add_argument("--cell", nargs=2, action="append", required=True, metavar=("C", "JSON"), help="poreCrossCheck result")
     ap.add_argument("--column", help="column.json written by Allrun")
     ap.add_argument("--transport", help="transportCheck result")
+    ap.add_argument("--tracer", help="transportCheck --sph-tracer result (SPH concentration against T)")
     ap.add_argument("--png", default="summary.png")
     ap.add_argument("--txt", default="summary.txt")
     ap.add_argument("--column-tolerance", type=float, default=0.05)
@@ -52,6 +53,14 @@ def main():
                      f"{max(tr['l2_difference']):.4f} of the tracer's spread (L2) at most; variance left "
                      f"{tr['variance']['SPH'][-1] / tr['variance']['SPH'][0]:.4f} vs "
                      f"{tr['variance']['simpleFoam'][-1] / tr['variance']['simpleFoam'][0]:.4f}")
+    st = load(a.tracer)["sph_tracer"] if a.tracer else None
+    if st:
+        lines.append(f"SPH tracer (dp = {st['dp']:g} m) against scalarTransportFoam: L2 difference / spread "
+                     f"{st['l2_max']:.4f} at most for t > 0 (tolerance {st['tolerance']}); SPH tracer mass to "
+                     f"{max(st['mass_drift'], st['mass_drift_history']):.0e} (tolerance {st['mass_tolerance']:g}); "
+                     f"variance left {st['variance'][-1] / st['variance'][0]:.4f} vs "
+                     f"{st['variance_foam'][-1] / st['variance_foam'][0]:.4f}")
+        ok = ok and st["pass"]
     lines.append("result: " + ("PASS" if ok else "FAIL"))
     text = "\n".join(lines)
     print(text)
