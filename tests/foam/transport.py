@@ -14,8 +14,9 @@ output times 5, 10, 15, 20 s:
    (foamTools/README.md; largest over t = 5..20 s, 30-cell mesh): 0.064 at dp = l/20, 0.051 at l/32,
    0.034 at l/40 (0.017 up to 15 s, before the SPH flow rate drifts); the 40-cell mesh and backward's
    dt = 0.125 s change them by < 0.001, so the difference is the SPH side's. 0.08 is the l/20 figure
-   plus 25 %, for compiler and platform round-off (one and two threads give the same 0.0640); a D off
-   by 2x gives 1.07 (D/2: 0.37), no diffusion at all 0.75;
+   plus 25 %, for compiler and platform round-off: the figure is not sensitive to it (one and two
+   threads, and G changed by 2e-6 or 2e-5 relative, all give 0.0640); a D off by 2x gives 1.07 (D/2:
+   0.37), no diffusion at all 0.75;
  - variance decay var(t)/var(0), SPH particles against OpenFOAM: within 10 % (measured +4..+7 % at
    l/20, +2 % at l/40; 2x D moves OpenFOAM's 20 s figure from 0.118 to 0.026).
 Usage: transport.py POROSPH SPHTOFOAM
