@@ -100,14 +100,16 @@ add_test(NAME foam_sph_to_foam COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_
                                        $<TARGET_FILE:sphToFoam>)
 add_test(NAME foam_permeability COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/permeability.py
                                         $<TARGET_FILE:porosph> $<TARGET_FILE:sphToFoam>)
-set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability PROPERTIES LABELS foam SKIP_RETURN_CODE 77
-                                                                                   TIMEOUT 600)
-
-# Every test of this folder: on a shared, loaded machine (CI's 2 cores, a helper's build beside) OpenMP's
-# spinning barriers slow two-thread runs tens of times (a 400-particle restart case took minutes); passive
-# waiting costs a few microseconds per barrier.
-get_property(porosph_tests DIRECTORY PROPERTY TESTS)
-set_property(TEST ${porosph_tests} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=passive)
+add_test(NAME foam_transport COMMAND ${POROSPH_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/foam/transport.py
+                                      $<TARGET_FILE:porosph> $<TARGET_FILE:sphToFoam>)
+set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability foam_transport PROPERTIES LABELS foam
+                                                                                   SKIP_RETURN_CODE 77 TIMEOUT 600)
 
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
+
+# Every test of this folder: on a shared, loaded machine (CI's 2 cores, a helper's build beside) OpenMP's
+# spinning barriers slow two-thread runs tens of times (the restart test's small runs took minutes);
+# passive waiting costs a few microseconds per barrier. Keep this after the last add_test.
+get_property(porosph_tests DIRECTORY PROPERTY TESTS)
+set_property(TEST ${porosph_tests} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=passive)
