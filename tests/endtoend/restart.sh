@@ -3,7 +3,7 @@
 # ends bit for bit where an uninterrupted run ends; SIGTERM writes a checkpoint and exits 143; damaged
 # checkpoints are refused with a message and the previous one can be used instead. Species: a miscible
 # case (concentrations, reference volumes, masses) restarted from a mid-run checkpoint ends bit for bit
-# as the run that wrote it, history.csv and the line probe's CSV included.
+# as the run that wrote it, history.csv and the line probe's CSV included. cpu-float (the GPU's storage) too.
 set -u
 porosph="$1"
 case_dir="$(cd "$(dirname "$0")/../../tutorials/couette" && pwd)"
@@ -62,6 +62,16 @@ echo "not a checkpoint" >"$tmp/junk.bin"
 # the previous checkpoint is still usable
 "$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" --restart "$tmp/full/checkpoint.prev.bin" &&
   ok "previous checkpoint restarts" || bad "previous checkpoint"
+# The GPU's storage (float, positions relative to their cell) through cpu-float: its state round-trips a
+# checkpoint bit for bit too (the CUDA backend saves and restores the same arrays).
+fargs=(--device cpu-float --set particles.dp=5e-5 --set time.end=0.12 --set "time.output_times=[0.06, 0.12]"
+       --set output.checkpoint_interval=0.06 --threads 2 --quiet)
+"$porosph" run "$case_dir" "${fargs[@]}" --output "$tmp/float" || bad "cpu-float run"
+cp -r "$tmp/float" "$tmp/float-resumed" && rm -f "$tmp/float-resumed/particles_0002.vtu"
+"$porosph" run "$case_dir" "${fargs[@]}" --output "$tmp/float-resumed" --restart "$tmp/float-resumed/checkpoint.prev.bin" ||
+  bad "cpu-float restart"
+cmp -s "$tmp/float/particles_0002.vtu" "$tmp/float-resumed/particles_0002.vtu" && ok "cpu-float restart identical" ||
+  bad "cpu-float restart differs"
 # Multiphase state (pairwise forces, shifting, adaptive h): a restart from the mid-run checkpoint ends bit
 # for bit where the run ended (the shifting displacement and each particle's h are part of the state).
 mp="$tmp/mpcase"
