@@ -17,28 +17,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from porosph_results import Frame, series  # noqa: E402
 
 
-def cap_radius(x, y, dp):
-    """Radius of curvature of a bubble's upper surface: a least-squares circle (Kasa) through the highest
-    particle of each 2 dp column within the middle half of the bubble's width (Batchelor's U belongs to
-    the radius of the cap's front, which a deformed bubble no longer shares with its initial radius)."""
-    lo, hi = x.min(), x.max()
-    mid, half = 0.5 * (lo + hi), 0.25 * (hi - lo)
-    edges = np.arange(mid - half, mid + half + 1e-12, 2 * dp)
-    px, py = [], []
-    for a, b in zip(edges[:-1], edges[1:]):
-        sel = (x >= a) & (x < b)
-        if sel.any():
-            k = np.argmax(np.where(sel, y, -np.inf))
-            px.append(x[k])
-            py.append(y[k] + 0.5 * dp)
-    px, py = np.array(px), np.array(py)
-    if len(px) < 4:
-        return float("nan")
-    A = np.column_stack([2 * px, 2 * py, np.ones_like(px)])
-    (cx, cy, c), *_ = np.linalg.lstsq(A, px**2 + py**2, rcond=None)
-    return float(np.sqrt(c + cx**2 + cy**2))
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("out_dir")
@@ -70,11 +48,6 @@ def main():
     print(f"  U = 0.5 sqrt(g (rho1-rho2)/rho1 R) = {U:.4f} m/s")
     print(f"  rise velocity of the top over t in [{t[window][0]:.2f}, {t_end:.2f}] s: {slope:.4f} m/s "
           f"(error {slope / U - 1:+.1%})")
-    r_cap = np.array([cap_radius(bx, by, a.dp) for (time, bx, by), w in zip(shapes, window) if w])
-    R_c = float(np.nanmean(r_cap))
-    U_c = 0.5 * np.sqrt(a.g * (a.rho1 - a.rho2) / a.rho1 * R_c)
-    print(f"  (diagnostic) radius of curvature of the cap's front over that window: {R_c:.4f} m "
-          f"(initial radius {a.R:g} m); Batchelor with it: {U_c:.4f} m/s, rise velocity error {slope / U_c - 1:+.1%}")
     print(f"  top at t = {t_end:.2f} s: {z[window][-1]:.4f} m, z_s + U t = {zs + U * t_end:.4f} m "
           f"(the bubble starts at rest: it lags by {zs + U * t_end - z[window][-1]:.4f} m)")
 
