@@ -53,6 +53,8 @@ def main():
     ap.add_argument("--large-3d", action="store_true",
                     help="3D drops of 8 to 16 dp at h/dp = 1.5 and 2, run to t = 3 (boxes up to 42^3 particles: "
                          "meant for --device cuda) instead of the 5 to 8 dp drops")
+    ap.add_argument("--large-3d-h", default="1.5,2", help="h/dp values of --large-3d (default 1.5,2)")
+    ap.add_argument("--large-3d-end", type=float, default=3.0, help="end time of the --large-3d drops (default 3 s)")
     ap.add_argument("--device", default="cpu", help="porosph backend: cpu (default) or cuda")
     a = ap.parse_args()
     s_like, s_unlike = 0.05, 0.01
@@ -72,7 +74,7 @@ def main():
     if a.full_3d:  # h = 2 dp needs R >= 6 dp for an interior r < R - 2h: larger boxes
         plan[3][2.0] = [0.06, 0.07, 0.08, 0.09]
     if a.large_3d:  # the 2D radii: an interior r < R - 2h of 4 dp or more and R/h >= 4
-        plan[3] = {1.5: [0.08, 0.10, 0.125, 0.16], 2.0: [0.08, 0.10, 0.125, 0.16]}
+        plan[3] = {float(hr): [0.08, 0.10, 0.125, 0.16] for hr in a.large_3d_h.split(",")}
     if a.quick:
         plan = {2: {2.0: [0.08, 0.10, 0.125]}, 3: {}}
     ok = True
@@ -90,7 +92,7 @@ def main():
             for hr, radii in by_h.items():
                 h = hr * dp
                 for R in radii:
-                    end = (3.0 if R < 0.15 else 5.0) if dim == 2 else 3.0 if a.large_3d else 1.0
+                    end = (3.0 if R < 0.15 else 5.0) if dim == 2 else a.large_3d_end if a.large_3d else 1.0
                     case = drops.laplace_case(dim, dp, hr, R, s_like * scale, s_unlike * scale, end,
                                               margin=16 if dim == 2 else 10)
                     out = timed(f"{dim}D drop h/dp = {hr}, R = {R}",
