@@ -90,11 +90,11 @@ part_bench() {
   "$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
 }
 
-# The 3D Young-Laplace calibration with drops of 8 to 16 dp (tutorials/pairwise-calibration --large-3d).
+# The 3D Young-Laplace calibration (tutorials/pairwise-calibration), at h/dp = 2 as well (--full-3d).
 part_calibration() {
-  log "pairwise calibration, 3D drops of 8-16 dp"
+  log "pairwise calibration, 3D drops at h/dp = 1.5 and 2"
   (cd tutorials/pairwise-calibration &&
-    PYTHONUNBUFFERED=1 ${PYTHON:-python3} calibrate.py --porosph "$porosph" --device cuda --large-3d \
+    PYTHONUNBUFFERED=1 ${PYTHON:-python3} calibrate.py --porosph "$porosph" --device cuda --full-3d \
       --reuse 2d,sessile --work /tmp/calibration 2>&1 | tee -a "$out/summary.txt"
     cp laplace_3d.csv calibration.json calibration.png "$out/" 2>/dev/null)
 }

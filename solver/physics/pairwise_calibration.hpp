@@ -28,8 +28,9 @@ struct PairwiseCalibration {
   // 16 dp drop's jump is predicted within -3.3 %, -0.7 % and +4.6 %.
   static constexpr double h_over_dp[3] = {1.5, 2.0, 2.5};
   static constexpr double factor2[3] = {0.9921, 0.9885, 0.9272};
-  // 3D: the theory's 1 (drops of 5-8 dp at h = 1.5 dp gave C_D = 0.994 with 8 % scatter, no calibration).
-  static constexpr double factor3[3] = {1.0, 1.0, 1.0};
+  // 3D at h/dp = 1.5: drops of 8, 10 and 12.5 dp (R^2 0.994), the held-out 16 dp drop within -4.7 %;
+  // h/dp = 2 and 2.5 are not measured in 3D and keep the theory's 1.
+  static constexpr double factor3[3] = {0.9915, 1.0, 1.0};
   // Sessile drops: cos theta_measured = a + b cos theta_Young (least squares over 45-135 degrees, 2D,
   // h = 2.5 dp; largest error of the fit 2.3 degrees).
   static constexpr double angle_a = 0.0759, angle_b = 0.9226;

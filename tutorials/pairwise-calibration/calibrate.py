@@ -1,8 +1,8 @@
 """Calibration of the Tartakovsky-Meakin pairwise force (solver/physics/pairwise_calibration.hpp).
 
 1. Young-Laplace: static drops of phase a in phase b (equal densities, s_aa = s_bb = s, s_ab = s/5) in
-   2D (h/dp = 1.5, 2, 2.5; radii 8 to 16 dp) and 3D (h/dp = 1.5, 2; radii 6 and 8 dp). The pressure
-   jump is fitted as dp = sigma / R (2D) or 2 sigma / R (3D) + b over all radii but the largest; the
+   2D (h/dp = 1.5, 2, 2.5) and 3D (h/dp = 1.5; --full-3d adds 2), radii 8 to 16 dp. The pressure jump
+   is fitted as dp = sigma / R (2D) or 2 sigma / R (3D) + b over all radii but the largest; the
    factor C_D = sigma_fit / sigma_theory, sigma_theory = K_theory (s_aa + s_bb - 2 s_ab)/2, is what the
    solver multiplies its K by. The largest radius is held out: the fitted sigma must predict its jump.
 2. Sessile drops (2D, h/dp = 2.5 and 3): a half-disc of w on a wall in n, with wall strengths from
@@ -48,13 +48,10 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--refit", action="store_true", help="fit the committed csv files again, run nothing")
     ap.add_argument("--reuse", default="", help="comma-separated parts (2d, 3d, sessile) read from their csv files")
-    ap.add_argument("--full-3d", action="store_true", help="3D drops at h/dp = 2 as well as 1.5 (about 4 times as long)")
+    ap.add_argument("--full-3d", action="store_true", help="3D drops at h/dp = 2 as well as 1.5 (about 3 times as long)")
     ap.add_argument("--full-sessile", action="store_true", help="sessile drops at h/dp = 3 as well as 2.5")
-    ap.add_argument("--large-3d", action="store_true",
-                    help="3D drops of 8 to 16 dp at h/dp = 1.5 and 2, run to t = 3 (boxes up to 42^3 particles: "
-                         "meant for --device cuda) instead of the 5 to 8 dp drops")
-    ap.add_argument("--large-3d-h", default="1.5,2", help="h/dp values of --large-3d (default 1.5,2)")
-    ap.add_argument("--large-3d-end", type=float, default=3.0, help="end time of the --large-3d drops (default 3 s)")
+    ap.add_argument("--end-3d", type=float, default=4.0,
+                    help="end time of the 3D drops (default 4 s; the jump is averaged over the second half)")
     ap.add_argument("--device", default="cpu", help="porosph backend: cpu (default) or cuda")
     a = ap.parse_args()
     s_like, s_unlike = 0.05, 0.01
@@ -69,12 +66,11 @@ def main():
 
     # 1. Young-Laplace
     # the last radius of each list is held out of the fit
+    # 3D: drops of 8 to 16 dp (R/h = 5 to 11 at h = 1.5 dp); the 5-8 dp drops tried first scattered by 8 %
     plan = {2: {1.5: [0.08, 0.10, 0.125, 0.16], 2.0: [0.08, 0.10, 0.125, 0.16], 2.5: [0.08, 0.10, 0.125, 0.16]},
-            3: {1.5: [0.05, 0.06, 0.07, 0.08]}}
-    if a.full_3d:  # h = 2 dp needs R >= 6 dp for an interior r < R - 2h: larger boxes
-        plan[3][2.0] = [0.06, 0.07, 0.08, 0.09]
-    if a.large_3d:  # the 2D radii: an interior r < R - 2h of 4 dp or more and R/h >= 4
-        plan[3] = {float(hr): [0.08, 0.10, 0.125, 0.16] for hr in a.large_3d_h.split(",")}
+            3: {1.5: [0.08, 0.10, 0.125, 0.16]}}
+    if a.full_3d:
+        plan[3][2.0] = [0.08, 0.10, 0.125, 0.16]
     if a.quick:
         plan = {2: {2.0: [0.08, 0.10, 0.125]}, 3: {}}
     ok = True
@@ -92,7 +88,7 @@ def main():
             for hr, radii in by_h.items():
                 h = hr * dp
                 for R in radii:
-                    end = (3.0 if R < 0.15 else 5.0) if dim == 2 else a.large_3d_end if a.large_3d else 1.0
+                    end = (3.0 if R < 0.15 else 5.0) if dim == 2 else a.end_3d
                     case = drops.laplace_case(dim, dp, hr, R, s_like * scale, s_unlike * scale, end,
                                               margin=16 if dim == 2 else 10)
                     out = timed(f"{dim}D drop h/dp = {hr}, R = {R}",
