@@ -108,8 +108,9 @@ set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability foam_tr
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
-# Every test of this folder: on a shared, loaded machine (CI's 2 cores, a helper's build beside) OpenMP's
-# spinning barriers slow two-thread runs tens of times (the restart test's small runs took minutes);
-# passive waiting costs a few microseconds per barrier. Keep this after the last add_test.
-get_property(porosph_tests DIRECTORY PROPERTY TESTS)
-set_property(TEST ${porosph_tests} APPEND PROPERTY ENVIRONMENT OMP_WAIT_POLICY=passive)
+# The end-to-end and multiphase tests run many short two-thread runs: on a shared, loaded machine (CI's
+# 2 cores, another build beside) OpenMP's spinning barriers made them tens of times slower (restart test
+# 364 s beside two other jobs, 8 s passive). The validation test keeps the default: passive waiting made
+# it 3x slower (423 s on a quiet machine, against 129 s spinning beside another job).
+set_property(TEST multiphase cli outputs_readable species_outputs_readable restart blowup disk_full APPEND PROPERTY
+             ENVIRONMENT OMP_WAIT_POLICY=passive)
