@@ -108,9 +108,6 @@ set_tests_properties(foam_geo_to_foam foam_sph_to_foam foam_permeability foam_tr
 add_test(NAME format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/style/format.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format PROPERTIES LABELS unit SKIP_RETURN_CODE 77)
 
-# The end-to-end and multiphase tests run many short two-thread runs: on a shared, loaded machine (CI's
-# 2 cores, another build beside) OpenMP's spinning barriers made them tens of times slower (restart test
-# 364 s beside two other jobs, 8 s passive). The validation test keeps the default: passive waiting made
-# it 3x slower (423 s on a quiet machine, against 129 s spinning beside another job).
-set_property(TEST multiphase cli outputs_readable species_outputs_readable restart blowup disk_full APPEND PROPERTY
-             ENVIRONMENT OMP_WAIT_POLICY=passive)
+# No OMP_WAIT_POLICY here: on a quiet machine (CI) passive waiting made the multiphase two-layer test 5x
+# slower (76 s against 15 s) and the validation test 3x; spinning only hurts on a machine shared with
+# other jobs (README.md, "The two backends").

@@ -86,8 +86,7 @@ def run(porosph, case_dir, text, threads=2, device="cpu"):
     os.makedirs(case_dir, exist_ok=True)
     with open(os.path.join(case_dir, "case.toml"), "w") as f:
         f.write(text)
-    env = dict(os.environ, OMP_WAIT_POLICY="passive")
-    subprocess.run([porosph, "run", case_dir, "--threads", str(threads), "--device", device], check=True, env=env,
+    subprocess.run([porosph, "run", case_dir, "--threads", str(threads), "--device", device], check=True,
                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     return os.path.join(case_dir, "out")
 
