@@ -14,6 +14,23 @@
 namespace porosph {
 namespace {
 
+// TOML files are UTF-8. toml11 (Debian's 3.7) reads past the end of its buffer on a malformed multi-byte
+// sequence inside a string (the fuzzer's input was the three bytes ' 0xD9 '), so the bytes are checked
+// here first. Returns the 1-based line of the first bad sequence, or 0.
+size_t first_bad_utf8_line(const std::string& s) {
+  size_t line = 1;
+  for (size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    if (c == '\n') ++line;
+    size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (len == 0 || (len == 2 && c < 0xC2) || (len == 4 && c > 0xF4) || i + len > s.size()) return line;
+    for (size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return line;
+    i += len;
+  }
+  return 0;
+}
+
 int axis_index(TomlTable& t, const std::string& key, const std::string& name, int dim) {
   static const std::map<std::string, int> axes{{"x", 0}, {"y", 1}, {"z", 2}};
   const auto it = axes.find(name);
@@ -138,9 +155,19 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     if (!probe) throw CaseError(fname + ": cannot be opened for reading");
   }
 
+  std::string text;
+  {
+    std::ifstream in(c.file, std::ios::binary);
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    text = buf.str();
+  }
+  if (const size_t line = first_bad_utf8_line(text))
+    throw CaseError(fname + ": line " + std::to_string(line) + ": not valid UTF-8 (TOML files are UTF-8 text)");
   toml::value root;
   try {
-    root = toml::parse(fname);
+    std::istringstream in(text);
+    root = toml::parse(in, fname);
   } catch (const toml::syntax_error& e) {
     throw CaseError(fname + ": not valid TOML:\n" + e.what());
   } catch (const std::exception& e) {

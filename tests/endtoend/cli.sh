@@ -24,6 +24,9 @@ mkdir -p "$tmp/bad"
 printf '[case]\ndimension = 4\n' >"$tmp/bad/case.toml"
 check bad-case 3 "case.dimension" -- "$porosph" run "$tmp/bad"
 check bad-device 2 "" -- "$porosph" run "$tmp/bad" --device tpu
+# not UTF-8 (this input made toml11 read past its buffer before the reader checked the bytes)
+mkdir -p "$tmp/latin1" && printf "'\xd9'" >"$tmp/latin1/case.toml"
+check not-utf8 3 "line 1: not valid UTF-8" -- "$porosph" run "$tmp/latin1"
 cat >"$tmp/ok.toml" <<'CASE'
 [case]
 dimension = 2
