@@ -30,6 +30,29 @@ def vec(v):
     return "[" + ", ".join(f"{x:.10g}" for x in v) + "]"
 
 
+def two_fluids(a, b, dp, h_over_dp, rho, c0, nu, bg, s_like, s_unlike):
+    """The [particles], [[phases]], [physics] and fluid [[pairwise]] tables both drop cases share: two
+    phases of equal density and viscosity, like strength s_like, unlike strength s_unlike."""
+    phases = "".join(f"""[[phases]]
+name = "{n}"
+rho0 = {rho}
+c0 = {c0}
+nu = {nu}
+""" for n in (a, b))
+    pairs = "".join(f"""[[pairwise]]
+between = ["{x}", "{y}"]
+strength = {s}
+""" for x, y, s in ((a, a, s_like), (b, b, s_like), (a, b, s_unlike)))
+    return f"""[particles]
+dp = {dp}
+h_over_dp = {h_over_dp}
+{phases}[physics]
+pressure_form = "colagrossi"
+continuity_form = "colagrossi"
+background_pressure = {bg:.10g}
+{pairs}"""
+
+
 def laplace_case(dim, dp, h_over_dp, radius, s_like, s_unlike, end, c0=2.5, nu=0.01, rho=1000.0, margin=16):
     """A drop of phase a (radius R) in phase b, periodic box of 2R + margin dp, no gravity."""
     n = math.ceil((2 * radius + margin * dp) / dp)
@@ -43,33 +66,7 @@ dimension = {dim}
 min = {vec([0] * dim)}
 max = {vec([L] * dim)}
 periodic = {per}
-[particles]
-dp = {dp}
-h_over_dp = {h_over_dp}
-[[phases]]
-name = "a"
-rho0 = {rho}
-c0 = {c0}
-nu = {nu}
-[[phases]]
-name = "b"
-rho0 = {rho}
-c0 = {c0}
-nu = {nu}
-[physics]
-pressure_form = "colagrossi"
-continuity_form = "colagrossi"
-background_pressure = {bg:.10g}
-[[pairwise]]
-between = ["a", "a"]
-strength = {s_like}
-[[pairwise]]
-between = ["b", "b"]
-strength = {s_like}
-[[pairwise]]
-between = ["a", "b"]
-strength = {s_unlike}
-[[fluid]]
+{two_fluids("a", "b", dp, h_over_dp, rho, c0, nu, bg, s_like, s_unlike)}[[fluid]]
 phase = "b"
 box = {{ min = {vec([0] * dim)}, max = {vec([L] * dim)} }}
 [[fluid]]
@@ -126,33 +123,7 @@ dimension = 2
 min = [0.0, {-t:.10g}]
 max = [{W:.10g}, {H + t:.10g}]
 periodic = ["x"]
-[particles]
-dp = {dp}
-h_over_dp = {h_over_dp}
-[[phases]]
-name = "w"
-rho0 = {rho}
-c0 = {c0}
-nu = {nu}
-[[phases]]
-name = "n"
-rho0 = {rho}
-c0 = {c0}
-nu = {nu}
-[physics]
-pressure_form = "colagrossi"
-continuity_form = "colagrossi"
-background_pressure = {bg:.10g}
-[[pairwise]]
-between = ["w", "w"]
-strength = {s_like}
-[[pairwise]]
-between = ["n", "n"]
-strength = {s_like}
-[[pairwise]]
-between = ["w", "n"]
-strength = {s_unlike}
-[[pairwise]]
+{two_fluids("w", "n", dp, h_over_dp, rho, c0, nu, bg, s_like, s_unlike)}[[pairwise]]
 between = ["w", "wall"]
 strength = {s_wb}
 [[pairwise]]
