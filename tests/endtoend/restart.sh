@@ -14,6 +14,21 @@ args=(--set particles.dp=5e-5 --set time.end=0.12 --set "time.output_times=[0.06
       --threads 2 --quiet)
 ok() { echo "ok   $*"; }
 bad() { echo "FAIL $*"; fail=1; }
+# resumes LABEL CASE OUT "FILES" ARGS...: a run to the end, then a copy of its output with the listed
+# particle files removed, resumed from the mid-run checkpoint (checkpoint.prev.bin); every listed file
+# must come out byte for byte the same.
+resumes() {
+  local label=$1 case=$2 out=$3 files=$4 f
+  shift 4
+  "$porosph" run "$case" "$@" --output "$out" || { bad "$label run"; return; }
+  cp -r "$out" "$out-resumed"
+  for f in $files; do [[ $f == particles_* ]] && rm -f "$out-resumed/$f"; done
+  "$porosph" run "$case" "$@" --output "$out-resumed" --restart "$out-resumed/checkpoint.prev.bin" ||
+    { bad "$label restart"; return; }
+  for f in $files; do
+    if cmp -s "$out/$f" "$out-resumed/$f"; then ok "$label restart: $f identical"; else bad "$label restart: $f differs"; fi
+  done
+}
 
 "$porosph" run "$case_dir" "${args[@]}" --output "$tmp/full" || bad "uninterrupted run"
 
@@ -64,14 +79,8 @@ echo "not a checkpoint" >"$tmp/junk.bin"
   ok "previous checkpoint restarts" || bad "previous checkpoint"
 # The GPU's storage (float, positions relative to their cell) through cpu-float: its state round-trips a
 # checkpoint bit for bit too (the CUDA backend saves and restores the same arrays).
-fargs=(--device cpu-float --set particles.dp=5e-5 --set time.end=0.12 --set "time.output_times=[0.06, 0.12]"
-       --set output.checkpoint_interval=0.06 --threads 2 --quiet)
-"$porosph" run "$case_dir" "${fargs[@]}" --output "$tmp/float" || bad "cpu-float run"
-cp -r "$tmp/float" "$tmp/float-resumed" && rm -f "$tmp/float-resumed/particles_0002.vtu"
-"$porosph" run "$case_dir" "${fargs[@]}" --output "$tmp/float-resumed" --restart "$tmp/float-resumed/checkpoint.prev.bin" ||
-  bad "cpu-float restart"
-cmp -s "$tmp/float/particles_0002.vtu" "$tmp/float-resumed/particles_0002.vtu" && ok "cpu-float restart identical" ||
-  bad "cpu-float restart differs"
+resumes cpu-float "$case_dir" "$tmp/float" particles_0002.vtu --device cpu-float --set particles.dp=5e-5 \
+  --set time.end=0.12 --set "time.output_times=[0.06, 0.12]" --set output.checkpoint_interval=0.06 --threads 2 --quiet
 # Multiphase state (pairwise forces, shifting, adaptive h): a restart from the mid-run checkpoint ends bit
 # for bit where the run ended (the shifting displacement and each particle's h are part of the state).
 mp="$tmp/mpcase"
@@ -123,28 +132,15 @@ sphere = { centre = [0.1, 0.1], radius = 0.05 }
 end = 0.2
 output_times = [0.1, 0.2]
 TOML
-mpargs=(--set output.checkpoint_interval=0.1 --threads 2 --quiet)
-"$porosph" run "$mp" "${mpargs[@]}" --output "$tmp/mpfull" || bad "multiphase run"
-cp -r "$tmp/mpfull" "$tmp/mprestart"
-"$porosph" run "$mp" "${mpargs[@]}" --output "$tmp/mprestart" --restart "$tmp/mprestart/checkpoint.prev.bin" ||
-  bad "multiphase restart"
-for f in particles_0002.vtu history.csv; do
-  if cmp -s "$tmp/mpfull/$f" "$tmp/mprestart/$f"; then ok "multiphase restart: $f identical"; else bad "multiphase restart: $f differs"; fi
-done
+resumes multiphase "$mp" "$tmp/mp" "particles_0002.vtu history.csv" --set output.checkpoint_interval=0.1 \
+  --threads 2 --quiet
 # Species (tutorials/miscible-mixing, coarse, 289 particles: one thread, as the transport tests): restart
 # from the checkpoint at t = 0.3 of a run to 0.6.
 mix_dir="$(cd "$(dirname "$0")/../../tutorials/miscible-mixing" && pwd)"
 for integrator in symplectic verlet; do
-  margs=(--set particles.dp=0.02 --set time.end=0.6 --set "time.output_times=[0.2, 0.4, 0.6]"
-         --set "time.integrator=\"$integrator\"" --set output.checkpoint_interval=0.3 --threads 1 --quiet)
-  "$porosph" run "$mix_dir" "${margs[@]}" --output "$tmp/mix-$integrator" || bad "species run ($integrator)"
-  cp -r "$tmp/mix-$integrator" "$tmp/mix-$integrator-resumed"
-  rm -f "$tmp/mix-$integrator-resumed"/particles_000[23].vtu
-  "$porosph" run "$mix_dir" "${margs[@]}" --output "$tmp/mix-$integrator-resumed" \
-    --restart "$tmp/mix-$integrator-resumed/checkpoint.prev.bin" || bad "species restart ($integrator)"
-  for f in particles_0002.vtu particles_0003.vtu history.csv line_diameter.csv series.pvd; do
-    if cmp -s "$tmp/mix-$integrator/$f" "$tmp/mix-$integrator-resumed/$f"; then ok "species restart ($integrator): $f identical"
-    else bad "species restart ($integrator): $f differs"; fi
-  done
+  resumes "species ($integrator)" "$mix_dir" "$tmp/mix-$integrator" \
+    "particles_0002.vtu particles_0003.vtu history.csv line_diameter.csv series.pvd" --set particles.dp=0.02 \
+    --set time.end=0.6 --set "time.output_times=[0.2, 0.4, 0.6]" --set "time.integrator=\"$integrator\"" \
+    --set output.checkpoint_interval=0.3 --threads 1 --quiet
 done
 exit $fail
