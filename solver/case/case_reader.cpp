@@ -150,14 +150,10 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
   c.dir = c.file.parent_path().empty() ? fs::path(".") : c.file.parent_path();
   const std::string fname = c.file.string();
   if (!fs::exists(c.file)) throw CaseError(fname + ": case file not found");
-  {
-    std::ifstream probe(c.file);
-    if (!probe) throw CaseError(fname + ": cannot be opened for reading");
-  }
-
   std::string text;
   {
     std::ifstream in(c.file, std::ios::binary);
+    if (!in) throw CaseError(fname + ": cannot be opened for reading");
     std::ostringstream buf;
     buf << in.rdbuf();
     text = buf.str();
