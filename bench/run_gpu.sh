@@ -47,10 +47,21 @@ part_tests() {
 
 part_sanitizers() {
   log compute-sanitizer
+  # the single-phase kernels (rest box), the species kernels (fixed-value wall ghosts, miscible update)
+  # and the multiphase ones (adaptive h, pairwise forces)
   for tool in ${SANITIZERS:-memcheck racecheck}; do
     compute-sanitizer --tool $tool --error-exitcode 9 "$tests_bin" \
       --gtest_filter='Backends/RestBox.*/cuda' >"$out/sanitizer_$tool.log" 2>&1
-    echo "$tool exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_$tool.log" | tail -1)" | tee -a "$out/summary.txt"
+    echo "$tool rest box exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_$tool.log" | tail -1)" | tee -a "$out/summary.txt"
+    compute-sanitizer --tool $tool --error-exitcode 9 "$tests_bin" \
+      --gtest_filter='Backends/Transport.FixedConcentrationWall/cuda:Backends/Transport.MiscibleDisc*/cuda' \
+      >"$out/sanitizer_species_$tool.log" 2>&1
+    echo "$tool species exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_species_$tool.log" | tail -1)" |
+      tee -a "$out/summary.txt"
+    compute-sanitizer --tool $tool --error-exitcode 9 "$mp_tests_bin" \
+      --gtest_filter='Backends/AdaptiveH.*/cuda:Backends/Laplace.*/cuda' >"$out/sanitizer_multiphase_$tool.log" 2>&1
+    echo "$tool multiphase exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_multiphase_$tool.log" | tail -1)" |
+      tee -a "$out/summary.txt"
   done
 }
 
@@ -76,18 +87,60 @@ part_restart() {
 part_bench() {
   log roofline
   "$roofline" | tee -a "$out/summary.txt"
+  # cells of one support (reach 1) and of half a support (reach 2) at each spacing
   for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
-    log "dambreak3d dp=$dp"
-    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp 2>&1 |
+    for r in ${BENCH_REACHES:-1 2}; do
+      log "dambreak3d dp=$dp --reach $r"
+      "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp --reach $r 2>&1 |
+        tee -a "$out/summary.txt"
+    done
+  done
+  for r in ${BENCH_REACHES:-1 2}; do
+    log "dambreak3d dp=0.0035 --reach $r --cell-by-cell (the sweep before rows)"
+    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
+      --cell-by-cell 2>&1 | tee -a "$out/summary.txt"
+  done
+  for r in 1 2; do
+    log "porous_channel2d --reach $r"
+    "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 --reach $r 2>&1 |
       tee -a "$out/summary.txt"
   done
-  log "dambreak3d dp=0.0035, cells of half a support"
-  "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach 2 2>&1 |
-    tee -a "$out/summary.txt"
-  log porous_channel2d
-  "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
   log dambreak2d
   "$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+}
+
+# The same 3D and 2D benchmarks with another build's porosph-bench (BASELINE=DIR, e.g. the previous
+# commit's prebuilt binaries), for a comparison on the same card in the same call.
+part_baseline() {
+  [ -x "${BASELINE:-}/porosph-bench" ] || { echo "baseline: no BASELINE/porosph-bench" | tee -a "$out/summary.txt"; return; }
+  for r in 1 2; do
+    log "baseline ($BASELINE) dambreak3d dp=0.0035 --reach $r"
+    LD_LIBRARY_PATH="$BASELINE" "$BASELINE/porosph-bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" \
+      --warmup 20 --set particles.dp=0.0035 --reach $r 2>&1 | tee -a "$out/summary.txt"
+  done
+  log "baseline ($BASELINE) porous_channel2d"
+  LD_LIBRARY_PATH="$BASELINE" "$BASELINE/porosph-bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" \
+    --warmup 20 2>&1 | tee -a "$out/summary.txt"
+}
+
+# Nsight Compute counters of the fluid sweep and the wall pass (3D dam break, dp = 0.0035): executed
+# fp32 adds, multiplies and FMAs (flops = add + mul + 2 fma), bytes moved at DRAM, L2 and L1, and the
+# busiest unit's share of its peak, which is what the roof fraction in bench/RESULTS.md comes from.
+part_profile() {
+  local ncu
+  ncu=$(command -v ncu || ls /usr/local/cuda/bin/ncu 2>/dev/null | head -1)
+  [ -n "$ncu" ] || { echo "profile: no ncu on this machine" | tee -a "$out/summary.txt"; return; }
+  for r in ${PROFILE_REACH:-1 2}; do
+    log "ncu dambreak3d dp=0.0035 --reach $r"
+    "$ncu" --kernel-name regex:'FluidPass|WallPassFunctor' --launch-skip 4 --launch-count 2 --csv \
+      --metrics gpu__time_duration.sum,sm__sass_thread_inst_executed_op_ffma_pred_on.sum,sm__sass_thread_inst_executed_op_fadd_pred_on.sum,sm__sass_thread_inst_executed_op_fmul_pred_on.sum,sm__sass_thread_inst_executed_op_mufu_pred_on.sum,dram__bytes.sum,lts__t_bytes.sum,l1tex__t_bytes.sum,sm__throughput.avg.pct_of_peak_sustained_elapsed,l1tex__throughput.avg.pct_of_peak_sustained_elapsed,sm__warps_active.avg.pct_of_peak_sustained_active,sm__inst_executed_pipe_lsu.avg.pct_of_peak_sustained_active \
+      "$bench" bench/dambreak3d --device cuda --steps 3 --warmup 2 --set particles.dp=0.0035 --reach $r \
+      >"$out/ncu_reach$r.csv" 2>&1
+    grep -E '"(gpu__time|sm__sass|dram__|lts__|l1tex__|sm__throughput|sm__warps|sm__inst)' "$out/ncu_reach$r.csv" |
+      awk -F'","' '{k = ($5 ~ /FluidPass/) ? "fluid sweep" : "wall pass"; print $1 "\" " k ": " $(NF-2) " = " $NF " " $(NF-1)}' |
+      tee -a "$out/summary.txt"
+    tail -3 "$out/ncu_reach$r.csv" | tee -a "$out/summary.txt"
+  done
 }
 
 # The 3D Young-Laplace calibration (tutorials/pairwise-calibration), at h/dp = 2 as well (--full-3d).
@@ -120,7 +173,7 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
     export -f log "part_$part"
-    export out tests_bin mp_tests_bin bench roofline porosph root
+    export out tests_bin mp_tests_bin bench roofline porosph root BASELINE
     timeout "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
   else
     "part_$part"

@@ -40,12 +40,15 @@ struct BackendOptions {
   int threads = 0;             // CPU threads, 0: OpenMP default
   int gpu = 0;                 // CUDA device index
   int reach = 0;               // neighbour cells per support (1 or 2); 0: the backend's default
+  bool cell_by_cell = false;   // cell-relative storage (cuda, cpu-float): sweep adjacent cells one by one,
+                               // not by rows (the same sums; for benchmarks)
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);
 std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach = 0);
-std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach = 0);
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach = 0);
+std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach = 0,
+                                                bool row_sweep = true);
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach = 0, bool row_sweep = true);
 bool cuda_backend_compiled();
 bool cuda_device_available(std::string* why = nullptr);
 

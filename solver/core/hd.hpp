@@ -4,9 +4,18 @@
 #if defined(__CUDACC__)
 #define PSPH_HD __host__ __device__ __forceinline__
 #define PSPH_HD_NOINLINE __host__ __device__
+#define PSPH_HD_SWEEP __host__ __device__ __forceinline__
 #else
 #define PSPH_HD inline
 #define PSPH_HD_NOINLINE
+// A particle's neighbour sweep: on the host, everything it calls is inlined into it (GCC's flatten), as
+// nvcc does on the GPU; left to its heuristics, GCC keeps the pair sums out of the loop, which made the
+// 3D dam break's sweep 30 % slower.
+#if defined(__GNUC__)
+#define PSPH_HD_SWEEP inline __attribute__((flatten))
+#else
+#define PSPH_HD_SWEEP inline
+#endif
 #endif
 
 // Fully unrolls a loop of compile-time length, so that small per-particle arrays indexed by its counter

@@ -19,6 +19,9 @@ struct CellGrid {
   // true: rel = position - corner of its cell (precise in float: the GPU); false: rel = position - domain
   // origin (double on the CPU), which lets a row of adjacent cells be swept as one index range.
   bool cell_relative;
+  // With cell-relative storage: sweep each x-row of adjacent cells as one index range (true) or cell by
+  // cell (false); the same pairs in the same order either way (neighbours/neighbour_loop.hpp).
+  bool row_sweep = true;
   uint32_t total_cells;  // cells in the grid
 
   PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }

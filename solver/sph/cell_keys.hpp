@@ -43,7 +43,7 @@ struct CellKeyFunctor {
     p.grid.cell_of_key(p.grid.cell_of_sort_key(k), c);
     bool inside = true;
     for (int d = 0; d < D; ++d) {
-      Real r = p.rel[d][i];
+      Real r = p.xr[i].c[d];
       const Real cs = p.grid.cell_size_r[d];
       if (!(r >= Real(0) && r < cs)) {
         if (!(r == r) || !(r - r == Real(0))) {  // NaN or Inf: nothing to bin
@@ -61,7 +61,7 @@ struct CellKeyFunctor {
         } else if (c[d] < 0 || c[d] >= p.grid.ncell[d]) {
           inside = false;
         }
-        p.rel[d][i] = r;
+        p.xr[i].c[d] = r;
       }
     }
     p.key[i] = inside ? p.grid.sort_key(p.grid.key_of(c), wall) : p.grid.lost_key();
@@ -75,7 +75,7 @@ struct CellKeyFunctor {
     bin_point(p.grid, x, Tag::is_wall(p.tag[i]), p.key[i], r);
     for (int d = 0; d < D; ++d) {
       p.pos[d][i] = x[d];
-      p.rel[d][i] = r[d];
+      p.xr[i].c[d] = r[d];
     }
   }
 };

@@ -34,7 +34,7 @@ struct DensityUpdateFunctor {
   Real dt;
 
   PSPH_HD void operator()(uint32_t i) const {
-    if (Tag::is_fluid(p.tag[i])) p.rho[i] += dt * p.drho[i];
+    if (Tag::is_fluid(p.tag[i])) p.set_rho(i, p.rho(i) + dt * p.drho(i));
   }
 };
 
@@ -47,11 +47,13 @@ struct AdvanceFunctor {
   PSPH_HD void operator()(uint32_t i) const {
     const uint32_t t = p.tag[i];
     if (Tag::is_fluid(t)) {
+      const Vec<Real, D> a = p.acc(i);
+      Vec<Real, D> v = p.vel(i);
       for (int d = 0; d < D; ++d) {
-        const Real v = p.vel[d][i] + static_cast<Real>(dt) * p.acc[d][i];
-        p.vel[d][i] = v;
-        p.displace(i, d, dt * static_cast<double>(transport_velocity(p, s, i, d, v)));
+        v[d] += static_cast<Real>(dt) * a[d];
+        p.displace(i, d, dt * static_cast<double>(transport_velocity(p, s, i, d, v[d])));
       }
+      p.set_vel(i, v);
     } else {
       const auto& g = s.group[Tag::group(t)];
       for (int d = 0; d < D; ++d) p.displace(i, d, dt * static_cast<double>(g.velocity[d]));
@@ -63,8 +65,7 @@ template <int D, class Real>
 struct VerletUpdateFunctor {
   ParticleView<D, Real> p;
   SphParams<D, Real> s;
-  Real* vel_prev[D];
-  Real* rho_prev;
+  Lanes4<Real>* prev;  // v^{n-1} and, in lane 3, rho^{n-1}
   double dt;
   bool euler;
 
@@ -72,16 +73,19 @@ struct VerletUpdateFunctor {
     const uint32_t t = p.tag[i];
     if (Tag::is_fluid(t)) {
       const Real dtr = static_cast<Real>(dt);
+      const Lanes4<Real> ad = p.ad[i], old = prev[i], x = p.xr[i];
+      const Vec<Real, D> v = p.vel(i);
+      Vec<Real, D> v_new;
       for (int d = 0; d < D; ++d) {
-        const Real v = p.vel[d][i], a = p.acc[d][i];
-        const Real dr = static_cast<Real>(dt) * transport_velocity(p, s, i, d, v) + Real(0.5) * dtr * dtr * a;
+        const Real a = ad.c[d];
+        const Real dr = static_cast<Real>(dt) * transport_velocity(p, s, i, d, v[d]) + Real(0.5) * dtr * dtr * a;
         p.displace(i, d, static_cast<double>(dr));
-        p.vel[d][i] = euler ? v + dtr * a : vel_prev[d][i] + Real(2) * dtr * a;
-        vel_prev[d][i] = v;
+        v_new[d] = euler ? v[d] + dtr * a : old.c[d] + Real(2) * dtr * a;
       }
-      const Real r = p.rho[i];
-      p.rho[i] = euler ? r + dtr * p.drho[i] : rho_prev[i] + Real(2) * dtr * p.drho[i];
-      rho_prev[i] = r;
+      p.set_vel(i, v_new);
+      const Real r = x.c[3];
+      p.set_rho(i, euler ? r + dtr * ad.c[3] : old.c[3] + Real(2) * dtr * ad.c[3]);
+      prev[i] = Lanes4<Real>::template make<D>(v, r);
     } else {
       const auto& g = s.group[Tag::group(t)];
       for (int d = 0; d < D; ++d) p.displace(i, d, dt * static_cast<double>(g.velocity[d]));

@@ -13,6 +13,17 @@
 
 namespace porosph {
 
+// What a fluid particle's sums read of neighbour j, loaded once per pair: its density comes with its
+// position (for_each_neighbour_within), velocity and pressure in one slot, then tag and mass.
+template <int D, class Real>
+struct Neighbour {
+  uint32_t j, tag;
+  bool fluid;
+  Real m, rho;  // as i sees them (a wall of another phase acts as i's phase)
+  Real p;
+  Vec<Real, D> v;  // a wall's ghost velocity
+};
+
 template <int D, class Real>
 struct PairTerms {
   using V = Vec<Real, D>;
@@ -27,9 +38,10 @@ struct PairTerms {
 
   PSPH_HD PairTerms(const ParticleView<D, Real>& p_, const SphParams<D, Real>& s_, uint32_t i_)
       : p(p_), s(s_), i(i_), phase_i(Tag::phase(p_.tag[i_])), ph_i(s_.phase[phase_i]) {
-    vi = PV::load(p.vel, i);
-    rho_i = p.rho[i];
-    p_i = p.pressure[i];
+    const Lanes4<Real> vp = p.vp[i];
+    vi = vp.template head<D>();
+    p_i = vp.c[3];
+    rho_i = p.rho(i);
     c_i = ph_i.eos.c0;
     mu_i = rho_i * ph_i.nu;
     h_i = s.mp.variable_h ? p.hsml[i] : s.h;
@@ -38,42 +50,45 @@ struct PairTerms {
 
   PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const { return pair_kernel(s, h_i, p.hsml, j, r2); }
 
-  // Mass and density of neighbour j as i sees them: a wall of another phase acts as i's phase.
-  PSPH_HD void neighbour_mass_density(uint32_t j, uint32_t tj, bool j_fluid, Real& m_j, Real& rho_j) const {
-    m_j = read_only(p.mass + j);
-    rho_j = read_only(p.rho + j);
-    if (!j_fluid && s.mp.multiphase_walls) {
-      const uint32_t phase_w = Tag::phase(tj);
-      if (phase_w != phase_i) wall_as_phase(ph_i.eos, s.phase[phase_w].eos, read_only(p.pressure + j), m_j, rho_j);
+  // The state of neighbour j (rho_j from its position slot).
+  PSPH_HD Neighbour<D, Real> neighbour(uint32_t j, Real rho_j) const {
+    Neighbour<D, Real> nb;
+    nb.j = j;
+    nb.tag = read_only(p.tag + j);
+    nb.fluid = Tag::is_fluid(nb.tag);
+    const Lanes4<Real> vp = read_only(p.vp + j);
+    nb.v = vp.template head<D>();
+    nb.p = vp.c[3];
+    nb.m = read_only(p.mass + j);
+    nb.rho = rho_j;
+    if (!nb.fluid && s.mp.multiphase_walls) {
+      const uint32_t phase_w = Tag::phase(nb.tag);
+      if (phase_w != phase_i) wall_as_phase(ph_i.eos, s.phase[phase_w].eos, nb.p, nb.m, nb.rho);
     }
+    return nb;
   }
 
-  // drho_i/dt contribution of neighbour j at r_ij (r2 = |r_ij|^2, k.f: grad_i W_ij = k.f r_ij).
-  PSPH_HD void continuity(uint32_t j, uint32_t tj, const V& rij, Real r2, const PairKernel<D, Real>& k,
+  // drho_i/dt contribution of neighbour nb at r_ij (r2 = |r_ij|^2, k.f: grad_i W_ij = k.f r_ij).
+  PSPH_HD void continuity(const Neighbour<D, Real>& nb, const V& rij, Real r2, const PairKernel<D, Real>& k,
                           Real& drho) const {
-    const bool j_fluid = Tag::is_fluid(tj);
-    Real m_j, rho_j;
-    neighbour_mass_density(j, tj, j_fluid, m_j, rho_j);
     // A wall enters with its prescribed velocity: no penetration, whatever its ghost velocity is.
-    const V vj = j_fluid ? PV::load_ro(p.vel, j) : s.group[Tag::group(tj)].velocity;
-    drho += continuity_pair(s.continuity_form, m_j, rho_i, rho_j) * k.f * dot(vi - vj, rij);
+    const V vj = nb.fluid ? nb.v : s.group[Tag::group(nb.tag)].velocity;
+    drho += continuity_pair(s.continuity_form, nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
-    if (j_fluid && s.density_diffusion == DensityDiffusion::molteni && Tag::phase(tj) == phase_i) {
+    if (nb.fluid && s.density_diffusion == DensityDiffusion::molteni && Tag::phase(nb.tag) == phase_i) {
       const Real delta_h_c0 = s.mp.variable_h ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
-      drho += density_diffusion_pair(delta_h_c0, m_j, rho_i, rho_j, r2 * k.f, r2, k.eta2);
+      drho += density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
     }
   }
 
-  // dv_i/dt contribution (acc), XSPH correction (xs) and shifting sums (sh) of neighbour j.
-  PSPH_HD void momentum(uint32_t j, uint32_t tj, const V& rij, Real r2, const PairKernel<D, Real>& k, V& acc, V& xs,
-                        ShiftingSums<Real, D>& sh) const {
-    const bool j_fluid = Tag::is_fluid(tj);
+  // dv_i/dt contribution (acc), XSPH correction (xs) and shifting sums (sh) of neighbour nb.
+  PSPH_HD void momentum(const Neighbour<D, Real>& nb, const V& rij, Real r2, const PairKernel<D, Real>& k, V& acc,
+                        V& xs, ShiftingSums<Real, D>& sh) const {
     // a wall acts as i's phase (sound speed and viscosity too)
-    const PhaseParams<Real>& ph_j = j_fluid ? s.phase[Tag::phase(tj)] : ph_i;
-    Real m_j, rho_j;
-    neighbour_mass_density(j, tj, j_fluid, m_j, rho_j);
-    const V vij = vi - PV::load_ro(p.vel, j);  // a wall carries its ghost velocity here
-    Real coef = pressure_pair(s.pressure_form, m_j, p_i, read_only(p.pressure + j), rho_i, rho_j);
+    const PhaseParams<Real>& ph_j = nb.fluid ? s.phase[Tag::phase(nb.tag)] : ph_i;
+    const Real m_j = nb.m, rho_j = nb.rho;
+    const V vij = vi - nb.v;  // a wall carries its ghost velocity here
+    Real coef = pressure_pair(s.pressure_form, m_j, p_i, nb.p, rho_i, rho_j);
     if (s.artificial)
       coef += artificial_viscosity_pair(s.artificial_alpha, k.w.h, m_j, c_i, ph_j.eos.c0, rho_i, rho_j, dot(vij, rij),
                                         r2, k.eta2);
@@ -83,12 +98,12 @@ struct PairTerms {
       if (s.mp.harmonic_viscosity) mu_a = mu_b = harmonic_viscosity(mu_a, mu_b);
       acc += vij * laminar_viscosity_pair(m_j, mu_a, mu_b, rho_i, rho_j, r2 * k.f, r2, k.eta2);
     }
-    if (s.xsph && j_fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
+    if (s.xsph && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
     if (s.mp.pairwise) {
-      const Real s_ij = j_fluid ? s.mp.s_fluid[phase_i][Tag::phase(tj)] : s.mp.s_wall[phase_i][Tag::group(tj)];
+      const Real s_ij = nb.fluid ? s.mp.s_fluid[phase_i][Tag::phase(nb.tag)] : s.mp.s_wall[phase_i][Tag::group(nb.tag)];
       if (s_ij != Real(0)) acc += rij * pairwise_force_pair(s_ij, r2, Real(0.5) * k.w.inv_h, inv_m_i);
     }
-    if (s.mp.shifting) sh.add(m_j / rho_j, k.f, rij, r2, j_fluid && Tag::phase(tj) != phase_i);
+    if (s.mp.shifting) sh.add(m_j / rho_j, k.f, rij, r2, nb.fluid && Tag::phase(nb.tag) != phase_i);
   }
 };
 

@@ -15,29 +15,32 @@ struct FluidPass {
   ParticleView<D, Real> p;
   SphParams<D, Real> s;
 
-  PSPH_HD void operator()(uint32_t i) const {
+  PSPH_HD_SWEEP void operator()(uint32_t i) const {
     using V = Vec<Real, D>;
     using PV = ParticleView<D, Real>;
     if (!Tag::is_fluid(p.tag[i]) || p.key[i] == p.grid.lost_key()) return;
     constexpr bool do_cont = (static_cast<int>(What) & 1) != 0;
     constexpr bool do_mom = (static_cast<int>(What) & 2) != 0;
     const PairTerms<D, Real> t(p, s, i);
-    const V ri = PV::load(p.rel, i);
+    const V ri = p.rel(i);
     Real drho = Real(0);
     V acc = V::zero(), xs = V::zero();
     ShiftingSums<Real, D> sh;
-    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.search2, i,
-                              [&](uint32_t j, const V& rij, Real r2) {
-                                const uint32_t tj = read_only(p.tag + j);
+    for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i,
+                              [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
+                                const Neighbour<D, Real> nb = t.neighbour(j, rho_j);
                                 const PairKernel<D, Real> k = t.kernel(j, r2);
-                                if constexpr (do_cont) t.continuity(j, tj, rij, r2, k, drho);
-                                if constexpr (do_mom) t.momentum(j, tj, rij, r2, k, acc, xs, sh);
+                                if constexpr (do_cont) t.continuity(nb, rij, r2, k, drho);
+                                if constexpr (do_mom) t.momentum(nb, rij, r2, k, acc, xs, sh);
                               });
-    if constexpr (do_cont) p.drho[i] = drho;
+    if constexpr (do_cont && !do_mom) p.set_drho(i, drho);
     if constexpr (do_mom) {
       acc += s.gravity;
       if (s.mp.driving) acc += s.mp.pressure_gradient * driving_pressure_coefficient(t.rho_i);
-      PV::store(p.acc, i, acc);
+      if constexpr (do_cont)
+        p.ad[i] = Lanes4<Real>::template make<D>(acc, drho);  // one 16-byte store
+      else
+        p.set_acc(i, acc);
       if (s.xsph) PV::store(p.xsph, i, xs);
       if (s.mp.shifting)
         PV::store(p.shift, i,

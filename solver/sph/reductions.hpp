@@ -20,13 +20,14 @@ struct StepStatsFunctor {
     if (!Tag::is_fluid(p.tag[i])) return s;
     double v2 = 0, a2 = 0;
     bool finite = true;
+    const Lanes4<Real> xr = p.xr[i], vp = p.vp[i], ad = p.ad[i];
     for (int d = 0; d < D; ++d) {
-      const double v = p.vel[d][i], a = p.acc[d][i], x = p.grid.cell_relative ? p.rel[d][i] : p.pos[d][i];
+      const double v = vp.c[d], a = ad.c[d], x = p.grid.cell_relative ? xr.c[d] : p.pos[d][i];
       v2 += v * v;
       a2 += a * a;
       finite = finite && (x - x == 0.0);
     }
-    const double r = p.rho[i];
+    const double r = xr.c[3];
     finite = finite && (v2 - v2 == 0.0) && (a2 - a2 == 0.0) && (r - r == 0.0);
     if (!finite) {
       s.non_finite = 1;
@@ -54,8 +55,9 @@ struct TotalsFunctor {
     if (!Tag::is_fluid(tag)) return t;
     const double m = p.mass[i];
     double v2 = 0;
+    const Lanes4<Real> vp = p.vp[i];
     for (int d = 0; d < D; ++d) {
-      const double v = p.vel[d][i];
+      const double v = vp.c[d];
       v2 += v * v;
       t.momentum[d] = m * v;
     }

@@ -40,11 +40,11 @@ struct PilotDensityPass {
     }
     if (p.key[i] == p.grid.lost_key()) return;
     using V = Vec<Real, D>;
-    const V ri = ParticleView<D, Real>::load(p.rel, i);
+    const V ri = p.rel(i);
     Real pilot = weight(i, ti) * s.kernel.w(Real(0));
     for_each_neighbour_within(
-        p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
-        [&](uint32_t j, const V&, Real r2) { pilot += weight(j, read_only(p.tag + j)) * s.kernel.w(r2); });
+        p.grid, p.cell_begin, p.key[i], p.xr, ri, s.kernel.support2, i,
+        [&](uint32_t j, const V&, Real r2, Real) { pilot += weight(j, read_only(p.tag + j)) * s.kernel.w(r2); });
     p.hsml[i] = log_of(pilot);
   }
 };

@@ -52,14 +52,14 @@ struct SpeciesStage {
     }
     if (Tag::is_fluid(ti) && p.key[i] != p.grid.lost_key()) {
       const uint32_t ph_i = Tag::phase(ti);
-      const V ri = ParticleView<D, Real>::load(p.rel, i);
-      for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
-                                [&](uint32_t j, const V&, Real r2) {
+      const V ri = p.rel(i);
+      for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.kernel.support2, i,
+                                [&](uint32_t j, const V&, Real r2, Real rho_j) {
                                   const uint32_t tj = read_only(p.tag + j);
                                   const bool wall = !Tag::is_fluid(tj);
                                   const uint32_t fixed = wall ? sp.wall_fixed[Tag::group(tj)] : ~0u;
                                   if (!fixed) return;  // zero flux through this wall
-                                  const Real g = diffusion_pair_geometry(read_only(p.mass + j) / read_only(p.rho + j),
+                                  const Real g = diffusion_pair_geometry(read_only(p.mass + j) / rho_j,
                                                                          r2 * s.kernel.f(r2), r2, s.eta2);
                                   const uint32_t ph_j = Tag::phase(tj);
                                   PSPH_UNROLL
@@ -71,7 +71,7 @@ struct SpeciesStage {
                                     rate[k] += diffusion_pair(d_ij, g, c[k], read_only(in[k] + j));
                                   }
                                 });
-      const Real vol_ratio = p.mass[i] / (p.rho[i] * reference_volume(p, s, i, ti));  // V_i / V0_i
+      const Real vol_ratio = p.mass[i] / (p.rho(i) * reference_volume(p, s, i, ti));  // V_i / V0_i
       PSPH_UNROLL
       for (int k = 0; k < kMaxSpecies; ++k) rate[k] *= vol_ratio;
       for (int r = 0; r < sp.n_reactions; ++r)
@@ -105,16 +105,17 @@ struct SpeciesWallGhost {
     Real sum_w = Real(0), sum_cw[kMaxSpecies];
     PSPH_UNROLL
     for (int k = 0; k < kMaxSpecies; ++k) sum_cw[k] = Real(0);
-    const V ri = ParticleView<D, Real>::load(p.rel, i);
-    for_each_neighbour_within(p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.kernel.support2, i,
-                              [&](uint32_t j, const V&, Real r2) {
-                                if (!Tag::is_fluid(p.tag[j])) return;
-                                const Real w = s.kernel.w(r2);
-                                sum_w += w;
-                                PSPH_UNROLL
-                                for (int k = 0; k < kMaxSpecies; ++k)
-                                  if ((held >> k) & 1u) sum_cw[k] += w * c[k][j];
-                              });
+    const V ri = p.rel(i);
+    for_each_neighbour_within(
+        p.grid, p.cell_begin, p.key[i], p.xr, ri, s.kernel.support2, i,
+        [&](uint32_t j, const V&, Real r2, Real) {
+          const Real w = s.kernel.w(r2);
+          sum_w += w;
+          PSPH_UNROLL
+          for (int k = 0; k < kMaxSpecies; ++k)
+            if ((held >> k) & 1u) sum_cw[k] += w * c[k][j];
+        },
+        Candidates::fluid_only);
     PSPH_UNROLL
     for (int k = 0; k < kMaxSpecies; ++k) {
       if (!((held >> k) & 1u)) continue;
@@ -133,7 +134,7 @@ struct MiscibleUpdate {
   SphParams<D, Real> s;
   SpeciesParams<Real> sp;
   Real* c[kMaxSpecies];  // the species arrays
-  Real* rho_prev;        // Verlet's second density level (null with the symplectic integrator)
+  Lanes4<Real>* prev;    // Verlet's second level, density in lane 3 (null with the symplectic integrator)
 
   PSPH_HD void operator()(uint32_t i) const {
     const uint32_t ti = p.tag[i];
@@ -144,8 +145,8 @@ struct MiscibleUpdate {
     const Real mass = p.ref_volume[i] * mixed_reference_density(sp.miscible, s.phase[Tag::phase(ti)].eos.rho0, ci);
     const Real ratio = mass / p.mass[i];
     p.mass[i] = mass;
-    p.rho[i] *= ratio;  // the volume m/rho, hence rho/rho0 and the pressure, are kept
-    if (rho_prev) rho_prev[i] *= ratio;
+    p.set_rho(i, p.rho(i) * ratio);  // the volume m/rho, hence rho/rho0 and the pressure, are kept
+    if (prev) prev[i].c[3] *= ratio;
   }
 };
 

@@ -72,7 +72,7 @@ class SpeciesState {
   }
 
   // Advances the concentrations by dt at the current positions (two stages), then the miscible masses.
-  void step(const ParticleView<D, Real>& v, const SphParams<D, Real>& s, double dt, Real* rho_prev) {
+  void step(const ParticleView<D, Real>& v, const SphParams<D, Real>& s, double dt, Lanes4<Real>* prev) {
     if (!active()) return;
     SpeciesStage<D, Real> stage{v, s, sp_, {}, {}, static_cast<Real>(dt), Real(0), false};
     for (int k = 0; k < sp_.n; ++k) {
@@ -87,7 +87,7 @@ class SpeciesState {
     ghosts(v, s, stage.in);
     exec_.for_each(v.n, stage);
     if (!miscible()) return;
-    MiscibleUpdate<D, Real> up{v, s, sp_, {}, rho_prev};
+    MiscibleUpdate<D, Real> up{v, s, sp_, {}, prev};
     for (int k = 0; k < sp_.n; ++k) up.c[k] = c_[k].data();
     exec_.for_each(v.n, up);
   }

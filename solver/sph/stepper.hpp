@@ -3,6 +3,7 @@
 // parallel loops, reductions and the cell sort; the functors in this folder supply the physics.
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -23,6 +24,7 @@ class Stepper {
  public:
   template <class T>
   using Buf = typename Exec::template Buffer<T>;
+  using L4 = Lanes4<Real>;
 
   Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params,
           Integrator integrator = Integrator::symplectic, int verlet_reset = 40,
@@ -42,25 +44,45 @@ class Stepper {
   void upload(const ParticleSet& ps) {
     allocate(static_cast<uint32_t>(ps.size()));
     std::vector<Real> tmp(n_);
-    auto up_real = [&](Buf<Real>& b, const std::vector<double>& src) {
-      for (uint32_t i = 0; i < n_; ++i) tmp[i] = static_cast<Real>(src[i]);
-      exec_.upload(b, tmp.data(), n_);
+    for (uint32_t i = 0; i < n_; ++i) tmp[i] = static_cast<Real>(ps.mass[i]);
+    exec_.upload(mass_, tmp.data(), n_);
+    std::vector<L4> slot(n_);
+    auto vel_slot = [&](uint32_t i, double w) {
+      L4 a{};
+      for (int d = 0; d < D; ++d) a.c[d] = static_cast<Real>(ps.vel[d][i]);
+      a.c[3] = static_cast<Real>(w);
+      return a;
     };
-    for (int d = 0; d < D; ++d) {
-      if (!grid_.cell_relative) exec_.upload(pos_[d], ps.pos[d].data(), n_);
-      up_real(vel_[d], ps.vel[d]);
-      if (integrator_ == Integrator::verlet) up_real(vel_prev_[d], ps.vel[d]);
+    for (uint32_t i = 0; i < n_; ++i) slot[i] = vel_slot(i, 0.0);
+    exec_.upload(vp_, slot.data(), n_);
+    if (integrator_ == Integrator::verlet) {
+      for (uint32_t i = 0; i < n_; ++i) slot[i] = vel_slot(i, ps.rho[i]);
+      exec_.upload(prev_, slot.data(), n_);
     }
-    up_real(rho_, ps.rho);
-    if (integrator_ == Integrator::verlet) up_real(rho_prev_, ps.rho);
-    up_real(mass_, ps.mass);
+    for (uint32_t i = 0; i < n_; ++i) slot[i] = L4{{Real(0), Real(0), Real(0), static_cast<Real>(ps.rho[i])}};
+    if (grid_.cell_relative) {
+      // the host bins the initial positions (double) into cell keys and offsets from the cell corners
+      std::vector<uint32_t> key(n_);
+      for (uint32_t i = 0; i < n_; ++i) {
+        double x[D];
+        Real r[D];
+        for (int d = 0; d < D; ++d) x[d] = ps.pos[d][i];
+        bin_point(grid_, x, Tag::is_wall(ps.tag[i]), key[i], r);
+        for (int d = 0; d < D; ++d) slot[i].c[d] = r[d];
+      }
+      exec_.upload(key_, key.data(), n_);
+    } else {
+      for (int d = 0; d < D; ++d) exec_.upload(pos_[d], ps.pos[d].data(), n_);
+    }
+    exec_.upload(xr_, slot.data(), n_);
     exec_.upload(tag_, ps.tag.data(), n_);
     exec_.upload(id_, ps.id.data(), n_);
-    if (grid_.cell_relative) upload_cell_positions(ps);
     if (params_.mp.variable_h) exec_.fill(hsml_, n_, params_.h);
     species_.upload(ps, params_);
     verlet_count_ = 0;
-    rebuild();
+    bin();
+    last_stats_ = compute_stats();  // dv/dt is still zero
+    sort_and_permute();
   }
 
   // One step of size dt (see sph/integrator.hpp).
@@ -70,15 +92,13 @@ class Stepper {
     const auto v = view();
     lap();
     update_smoothing_length();
-    species_.step(v, params_, dt, rho_prev_.data());
+    species_.step(v, params_, dt, prev_.data());
     lap(StageTimes::species);
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
     exec_.for_each(n_, FusedPass<D, Real>{v, params_});
     lap(StageTimes::momentum);
-    VerletUpdateFunctor<D, Real> up{v, params_, {}, rho_prev_.data(), dt, verlet_count_ % verlet_reset_ == 0};
-    for (int d = 0; d < D; ++d) up.vel_prev[d] = vel_prev_[d].data();
-    exec_.for_each(n_, up);
+    exec_.for_each(n_, VerletUpdateFunctor<D, Real>{v, params_, prev_.data(), dt, verlet_count_ % verlet_reset_ == 0});
     ++verlet_count_;
     lap(StageTimes::integrate);
     return finish_step();
@@ -103,22 +123,25 @@ class Stepper {
     return finish_step();
   }
 
+  // New cell keys, the step's statistics (before the re-sort, which lends dv/dt's array to the sort as
+  // scratch), then the re-sort.
   StepStats finish_step() {
-    rebuild();
+    bin();
     lap(StageTimes::neighbours);
-    const StepStats st = stats();
+    last_stats_ = compute_stats();
     lap(StageTimes::reductions);
+    sort_and_permute();
+    lap(StageTimes::neighbours);
     if (timing_) ++times_.steps;
-    return st;
+    return last_stats_;
   }
 
   // Stage timing synchronises the device after every stage: for benchmarks, off by default.
   void enable_timing(bool on) { timing_ = on; }
   const StageTimes& stage_times() const { return times_; }
 
-  StepStats stats() {
-    return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view(), params_}, CombineStats{});
-  }
+  // The statistics of the last step (of the uploaded or restored state before the first).
+  StepStats stats() const { return last_stats_; }
   Totals totals() { return exec_.reduce(n_, Totals{}, TotalsFunctor<D, Real>{view()}, CombineTotals{}); }
   SpeciesTotals species_totals() { return species_.totals(view(), params_); }
 
@@ -139,6 +162,12 @@ class Stepper {
       exec_.download(reinterpret_cast<T*>(a.bytes.data()), buf, n_);
       st.arrays.push_back(std::move(a));
     });
+    StateArray a;
+    a.name = "step_stats";
+    a.element_size = sizeof(StepStats);
+    a.bytes.resize(sizeof(StepStats));
+    std::memcpy(a.bytes.data(), &last_stats_, sizeof(StepStats));
+    st.arrays.push_back(std::move(a));
     return st;
   }
 
@@ -161,9 +190,15 @@ class Stepper {
       exec_.upload(buf, reinterpret_cast<const T*>(a->bytes.data()), n_);
       ++used;
     });
-    if (used != st.arrays.size())
+    const StateArray* stats = nullptr;
+    for (const auto& x : st.arrays)
+      if (x.name == "step_stats" && x.bytes.size() == sizeof(StepStats)) stats = &x;
+    if (!stats) throw std::invalid_argument("the checkpoint lacks the statistics of its last step ('step_stats')");
+    std::memcpy(&last_stats_, stats->bytes.data(), sizeof(StepStats));
+    if (used + 1 != st.arrays.size())
       throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");
-    rebuild();
+    bin();
+    sort_and_permute();
   }
 
   // Copies the state back in id order.
@@ -183,10 +218,12 @@ class Stepper {
       key.resize(n_);
       exec_.download(key.data(), key_, n_);
     }
+    std::vector<L4> xr(n_), vp(n_);
+    exec_.download(xr.data(), xr_, n_);
+    exec_.download(vp.data(), vp_, n_);
     for (int d = 0; d < 3; ++d) {
       if (d < D) {
         if (grid_.cell_relative) {
-          exec_.download(rbuf.data(), rel_[d], n_);
           for (uint32_t i = 0; i < n_; ++i) {
             int c[D];
             if (key[i] == grid_.lost_key()) {
@@ -194,20 +231,20 @@ class Stepper {
               continue;
             }
             grid_.cell_of_key(grid_.cell_of_sort_key(key[i]), c);
-            dbuf[i] = grid_.cell_origin(c[d], d) + static_cast<double>(rbuf[i]);
+            dbuf[i] = grid_.cell_origin(c[d], d) + static_cast<double>(xr[i].c[d]);
           }
         } else {
           exec_.download(dbuf.data(), pos_[d], n_);
         }
         place(ps.pos[d], dbuf);
-        exec_.download(rbuf.data(), vel_[d], n_);
+        for (uint32_t i = 0; i < n_; ++i) rbuf[i] = vp[i].c[d];
         place(ps.vel[d], rbuf);
       } else {
         ps.pos[d].assign(n_, 0.0);
         ps.vel[d].assign(n_, 0.0);
       }
     }
-    exec_.download(rbuf.data(), rho_, n_);
+    for (uint32_t i = 0; i < n_; ++i) rbuf[i] = xr[i].c[3];
     place(ps.rho, rbuf);
     exec_.download(rbuf.data(), mass_, n_);
     place(ps.mass, rbuf);
@@ -231,23 +268,19 @@ class Stepper {
     v.n = n_;
     for (int d = 0; d < D; ++d) {
       v.pos[d] = grid_.cell_relative ? nullptr : pos_[d].data();
-      v.rel[d] = rel_[d].data();
-      v.vel[d] = vel_[d].data();
-      v.acc[d] = acc_[d].data();
       v.xsph[d] = params_.xsph ? xsph_[d].data() : nullptr;
       v.shift[d] = params_.mp.shifting ? shift_[d].data() : nullptr;
     }
+    v.xr = xr_.data();
+    v.vp = vp_.data();
+    v.ad = ad_.data();
     v.hsml = params_.mp.variable_h ? hsml_.data() : nullptr;
-    v.rho = rho_.data();
-    v.pressure = pressure_.data();
-    v.drho = drho_.data();
     v.mass = mass_.data();
     v.ref_volume = species_.ref_volume();
     v.tag = tag_.data();
     v.key = key_.data();
     v.id = id_.data();
-    v.cell_start = cell_start_.data();
-    v.cell_end = cell_end_.data();
+    v.cell_begin = cell_begin_.data();
     v.grid = grid_;
     return v;
   }
@@ -265,39 +298,37 @@ class Stepper {
     lap(StageTimes::neighbours);
   }
 
-  // Cell keys, sort by cell, reorder particle data, cell ranges.
-  void rebuild() {
-    exec_.for_each(n_, CellKeyFunctor<D, Real>{view()});
-    // tmp_u_ is free until the reordering below, so the sort may use it
-    exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_start_.data(), cell_end_.data(),
-                     tmp_u_.data());
-    for (int d = 0; d < D; ++d) {
-      if (!grid_.cell_relative) permute(pos_[d], tmp_d_);
-      permute(rel_[d], tmp_r_);
-      permute(vel_[d], tmp_r_);
-    }
-    permute(rho_, tmp_r_);
-    permute(mass_, tmp_r_);
-    if (params_.mp.variable_h) permute(hsml_, tmp_r_);  // for the outputs: the next step recomputes it
-    if (integrator_ == Integrator::verlet) {
-      for (int d = 0; d < D; ++d) permute(vel_prev_[d], tmp_r_);
-      permute(rho_prev_, tmp_r_);
-    }
-    permute(tag_, tmp_u_);
-    permute(id_, tmp_u_);
-    species_.permute([&](Buf<Real>& a) { permute(a, tmp_r_); });
+  StepStats compute_stats() {
+    return exec_.reduce(n_, StepStats{}, StepStatsFunctor<D, Real>{view(), params_}, CombineStats{});
+  }
+
+  // Cell keys from the positions of this step.
+  void bin() { exec_.for_each(n_, CellKeyFunctor<D, Real>{view()}); }
+
+  // Sort by cell key, reorder particle data, cell ranges. dv/dt and drho/dt are dead here (the next step
+  // recomputes them before any use), so their array is the scratch: the sort's alternate keys and values,
+  // then each gather's target.
+  void sort_and_permute() {
+    static_assert(sizeof(L4) >= 2 * sizeof(uint32_t) && sizeof(L4) >= sizeof(double), "scratch too small");
+    uint32_t* words = reinterpret_cast<uint32_t*>(ad_.data());
+    exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_begin_.data(), words, words + n_);
+    for (int d = 0; d < D; ++d)
+      if (!grid_.cell_relative) permute(pos_[d]);
+    permute(xr_);
+    permute(vp_);
+    if (integrator_ == Integrator::verlet) permute(prev_);
+    permute(mass_);
+    if (params_.mp.variable_h) permute(hsml_);  // for the outputs: the next step recomputes it
+    permute(tag_);
+    permute(id_);
+    species_.permute([&](Buf<Real>& a) { permute(a); });
   }
 
   // Every array, sized for n particles and zeroed where nothing is uploaded.
   void allocate(uint32_t n) {
     n_ = n;
-    const bool cell_mode = grid_.cell_relative;
     for (int d = 0; d < D; ++d) {
-      if (!cell_mode) pos_[d] = exec_.template alloc<double>(n_);
-      rel_[d] = exec_.template alloc<Real>(n_);
-      vel_[d] = exec_.template alloc<Real>(n_);
-      acc_[d] = exec_.template alloc<Real>(n_);
-      exec_.fill(acc_[d], n_, Real(0));
+      if (!grid_.cell_relative) pos_[d] = exec_.template alloc<double>(n_);
       if (params_.xsph) {
         xsph_[d] = exec_.template alloc<Real>(n_);
         exec_.fill(xsph_[d], n_, Real(0));
@@ -306,65 +337,40 @@ class Stepper {
         shift_[d] = exec_.template alloc<Real>(n_);
         exec_.fill(shift_[d], n_, Real(0));
       }
-      if (integrator_ == Integrator::verlet) vel_prev_[d] = exec_.template alloc<Real>(n_);
     }
+    xr_ = exec_.template alloc<L4>(n_);
+    vp_ = exec_.template alloc<L4>(n_);
+    ad_ = exec_.template alloc<L4>(n_);
+    exec_.fill(ad_, n_, L4{});
+    if (integrator_ == Integrator::verlet) prev_ = exec_.template alloc<L4>(n_);
     if (params_.mp.variable_h) hsml_ = exec_.template alloc<Real>(n_);
-    rho_ = exec_.template alloc<Real>(n_);
-    if (integrator_ == Integrator::verlet) rho_prev_ = exec_.template alloc<Real>(n_);
-    pressure_ = exec_.template alloc<Real>(n_);
     mass_ = exec_.template alloc<Real>(n_);
-    drho_ = exec_.template alloc<Real>(n_);
-    exec_.fill(drho_, n_, Real(0));
     tag_ = exec_.template alloc<uint32_t>(n_);
     id_ = exec_.template alloc<uint32_t>(n_);
     key_ = exec_.template alloc<uint32_t>(n_);
     perm_ = exec_.template alloc<uint32_t>(n_);
-    cell_start_ = exec_.template alloc<uint32_t>(grid_.key_count());
-    cell_end_ = exec_.template alloc<uint32_t>(grid_.key_count());
-    if (!cell_mode) tmp_d_ = exec_.template alloc<double>(n_);
-    tmp_r_ = exec_.template alloc<Real>(n_);
-    tmp_u_ = exec_.template alloc<uint32_t>(n_);
+    cell_begin_ = exec_.template alloc<uint32_t>(grid_.key_count() + 1);
     species_.allocate(n_);
   }
 
-  // The arrays that make up the state (everything else is recomputed by a step or a rebuild).
+  // The arrays that make up the state (everything else is recomputed by a step or a re-sort).
   template <class F>
   void for_each_state_array(F&& f) {
     static const char* axis[3] = {"x", "y", "z"};
     for (int d = 0; d < D; ++d) {
       if (!grid_.cell_relative) f(std::string("pos_") + axis[d], pos_[d]);
-      f(std::string("rel_") + axis[d], rel_[d]);
-      f(std::string("vel_") + axis[d], vel_[d]);
-      f(std::string("acc_") + axis[d], acc_[d]);
       if (params_.xsph) f(std::string("xsph_") + axis[d], xsph_[d]);
       if (params_.mp.shifting) f(std::string("shift_") + axis[d], shift_[d]);
-      if (integrator_ == Integrator::verlet) f(std::string("vel_prev_") + axis[d], vel_prev_[d]);
     }
+    f("position_density", xr_);
+    f("velocity_pressure", vp_);
+    if (integrator_ == Integrator::verlet) f("previous_velocity_density", prev_);
     f("key", key_);
     if (params_.mp.variable_h) f("hsml", hsml_);
-    f("rho", rho_);
-    if (integrator_ == Integrator::verlet) f("rho_prev", rho_prev_);
-    f("drho", drho_);
     f("mass", mass_);
     f("tag", tag_);
     f("id", id_);
     species_.for_each_state_array(f);
-  }
-
-  // Cell-relative storage: the host bins the initial positions (double) into cell keys and offsets.
-  void upload_cell_positions(const ParticleSet& ps) {
-    std::vector<uint32_t> key(n_);
-    std::vector<Real> rel[D];
-    for (int d = 0; d < D; ++d) rel[d].resize(n_);
-    for (uint32_t i = 0; i < n_; ++i) {
-      double x[D];
-      Real r[D];
-      for (int d = 0; d < D; ++d) x[d] = ps.pos[d][i];
-      bin_point(grid_, x, Tag::is_wall(ps.tag[i]), key[i], r);
-      for (int d = 0; d < D; ++d) rel[d][i] = r[d];
-    }
-    exec_.upload(key_, key.data(), n_);
-    for (int d = 0; d < D; ++d) exec_.upload(rel_[d], rel[d].data(), n_);
   }
 
   void lap(int stage = -1) {
@@ -375,10 +381,16 @@ class Stepper {
     last_ = now;
   }
 
+  // A slot array trades places with the scratch; any other array is gathered into the scratch and copied back.
+  void permute(Buf<L4>& a) {
+    exec_.gather(ad_.data(), a.data(), perm_.data(), n_);
+    std::swap(a, ad_);
+  }
   template <class T>
-  void permute(Buf<T>& a, Buf<T>& tmp) {
-    exec_.gather(tmp.data(), a.data(), perm_.data(), n_);
-    std::swap(a, tmp);
+  void permute(Buf<T>& a) {
+    T* scratch = reinterpret_cast<T*>(ad_.data());
+    exec_.gather(scratch, a.data(), perm_.data(), n_);
+    exec_.copy(a.data(), scratch, n_);
   }
 
   Exec& exec_;
@@ -388,15 +400,14 @@ class Stepper {
   int verlet_reset_;
   uint64_t verlet_count_ = 0;
   uint32_t n_ = 0;
-  Buf<Real> vel_prev_[D], rho_prev_;  // Verlet only
-  Buf<double> pos_[D];
-  Buf<Real> rel_[D], vel_[D], acc_[D], xsph_[D];
+  Buf<double> pos_[D];         // absolute positions (CPU backend)
+  Buf<L4> xr_, vp_, ad_;       // ParticleView::xr, vp, ad
+  Buf<L4> prev_;               // Verlet only: v^{n-1}, rho^{n-1}
+  Buf<Real> xsph_[D];          // XSPH (only when on)
   Buf<Real> shift_[D], hsml_;  // shifting, adaptive smoothing length (only when on)
-  Buf<Real> rho_, pressure_, drho_, mass_;
-  Buf<uint32_t> tag_, id_, key_, perm_, cell_start_, cell_end_;
-  Buf<double> tmp_d_;
-  Buf<Real> tmp_r_;
-  Buf<uint32_t> tmp_u_;
+  Buf<Real> mass_;
+  Buf<uint32_t> tag_, id_, key_, perm_, cell_begin_;
+  StepStats last_stats_;
   SpeciesState<D, Real, Exec> species_;
   bool timing_ = false;
   StageTimes times_;

@@ -10,11 +10,13 @@
 
 namespace porosph {
 
-// EOS pressure of fluid particle i, about its own reference density m/V0 when miscibility gives it one.
+// EOS pressure of fluid particle i of density rho, about its own reference density m/V0 when
+// miscibility gives it one.
 template <int D, class Real>
-PSPH_HD Real fluid_pressure(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag) {
+PSPH_HD Real fluid_pressure(const ParticleView<D, Real>& p, const SphParams<D, Real>& s, uint32_t i, uint32_t tag,
+                            Real rho) {
   const TaitEos<Real>& eos = s.phase[Tag::phase(tag)].eos;
-  return p.ref_volume ? eos.pressure(p.rho[i], p.mass[i] / p.ref_volume[i]) : eos.pressure(p.rho[i]);
+  return p.ref_volume ? eos.pressure(rho, p.mass[i] / p.ref_volume[i]) : eos.pressure(rho);
 }
 
 template <int D, class Real>
@@ -22,31 +24,33 @@ struct WallPassFunctor {
   ParticleView<D, Real> p;
   SphParams<D, Real> s;
 
-  PSPH_HD void operator()(uint32_t i) const {
+  PSPH_HD_SWEEP void operator()(uint32_t i) const {
     const uint32_t ti = p.tag[i];
     if (Tag::is_fluid(ti)) {
-      p.pressure[i] = fluid_pressure(p, s, i, ti);
+      p.set_pressure(i, fluid_pressure(p, s, i, ti, p.rho(i)));
       return;
     }
     if (p.key[i] == p.grid.lost_key()) return;
     using V = Vec<Real, D>;
-    const V ri = ParticleView<D, Real>::load(p.rel, i);
+    const V ri = p.rel(i);
     AdamiWallSums<Real, D> sums;
     const Real h_i = s.mp.variable_h ? p.hsml[i] : s.h;
+    // Only fluid neighbours count: the wall block of each cell is skipped whole.
     for_each_neighbour_within(
-        p.grid, p.cell_start, p.cell_end, p.key[i], p.rel, ri, s.search2, i, [&](uint32_t j, const V& rij, Real r2) {
-          const uint32_t tj = p.tag[j];
-          if (!Tag::is_fluid(tj)) return;
+        p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i,
+        [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
+          const uint32_t tj = read_only(p.tag + j);
           const Real w = pair_kernel(s, h_i, p.hsml, j, r2).w.w(r2);
-          sums.add(w, fluid_pressure(p, s, j, tj), ParticleView<D, Real>::load(p.vel, j), p.rho[j], rij);
-        });
+          // j's velocity lanes one by one: its pressure lane is being written by j's own thread
+          sums.add(w, fluid_pressure(p, s, j, tj, rho_j), p.vel(j), rho_j, rij);
+        },
+        Candidates::fluid_only);
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;
     V v_ghost;
     sums.finish(s.gravity - g.acceleration, g.velocity, p_w, v_ghost);
-    p.rho[i] = s.phase[Tag::phase(ti)].eos.density(p_w);
-    p.pressure[i] = p_w;
-    ParticleView<D, Real>::store(p.vel, i, v_ghost);
+    p.set_rho(i, s.phase[Tag::phase(ti)].eos.density(p_w));
+    p.vp[i] = Lanes4<Real>::template make<D>(v_ghost, p_w);
   }
 };
 

@@ -17,8 +17,10 @@ using namespace porosph;
 namespace {
 
 template <int D>
-void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative) {
-  SCOPED_TRACE("reach " + std::to_string(reach) + (cell_relative ? ", cell-relative" : ", origin-relative"));
+void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative,
+                               bool row_sweep) {
+  SCOPED_TRACE("reach " + std::to_string(reach) + (cell_relative ? ", cell-relative" : ", origin-relative") +
+               (row_sweep ? ", by rows" : ", cell by cell"));
   PhysicsSetup s;
   s.dim = D;
   s.dp = 0.01;
@@ -29,25 +31,23 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     s.domain_max[d] = hi[d];
     s.periodic[d] = periodic[d];
   }
-  const auto grid = make_grid<D, double>(s, reach, cell_relative);
+  const auto grid = make_grid<D, double>(s, reach, cell_relative, row_sweep);
   std::mt19937 rng(seed);
-  std::vector<double> pos[D], rel[D];
+  std::vector<double> pos[D];
+  std::vector<Lanes4<double>> xr(n);
   std::uniform_real_distribution<double> u01(0, 1);
   for (int d = 0; d < D; ++d) {
-    rel[d].resize(n);
     // a few particles sit outside the periodic box: the key pass must wrap them
     for (uint32_t i = 0; i < n; ++i)
       pos[d].push_back(lo[d] + (hi[d] - lo[d]) * (periodic[d] ? 1.2 * u01(rng) - 0.1 : u01(rng)));
   }
-  std::vector<uint32_t> key(n), perm(n), start(grid.key_count()), end(grid.key_count()), tag(n);
+  std::vector<uint32_t> key(n), perm(n), begin(grid.key_count() + 1), tag(n);
   // a third of the particles are walls: they sort into the second key block
   for (uint32_t i = 0; i < n; ++i) tag[i] = Tag::make(u01(rng) < 0.33 ? Kind::wall : Kind::fluid, 0, 0);
   ParticleView<D, double> v{};
   v.n = n;
-  for (int d = 0; d < D; ++d) {
-    v.pos[d] = pos[d].data();
-    v.rel[d] = rel[d].data();
-  }
+  for (int d = 0; d < D; ++d) v.pos[d] = pos[d].data();
+  v.xr = xr.data();
   v.key = key.data();
   v.tag = tag.data();
   v.grid = grid;
@@ -59,7 +59,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     bin_point(grid, x, Tag::is_wall(tag[i]), key[i], r);
     for (int d = 0; d < D; ++d) {
       pos[d][i] = x[d];
-      rel[d][i] = r[d];
+      xr[i].c[d] = r[d];
     }
   }
   OmpExec exec(2);
@@ -69,7 +69,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       for (int d = 0; d < D; ++d) {
         const double dx = jump(rng) * grid.cell_size[d] * (periodic[d] ? 1.0 : 0.0);
         pos[d][i] += dx;
-        rel[d][i] += dx;
+        xr[i].c[d] += dx;
       }
     exec.for_each(n, CellKeyFunctor<D, double>{v});
     for (uint32_t i = 0; i < n; ++i) {
@@ -79,7 +79,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       bin_point(grid, x, Tag::is_wall(tag[i]), k, r);
       ASSERT_EQ(key[i], k) << "rebinned particle " << i;
       for (int d = 0; d < D; ++d) {
-        ASSERT_NEAR(rel[d][i], r[d], 1e-12 * grid.cell_size[d]);
+        ASSERT_NEAR(xr[i].c[d], r[d], 1e-12 * grid.cell_size[d]);
         pos[d][i] = x[d];
       }
     }
@@ -87,20 +87,19 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     exec.for_each(n, CellKeyFunctor<D, double>{v});
   }
   for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.lost_key()) << "particle " << i << " lost";
-  std::vector<uint32_t> scratch(n);
-  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), start.data(), end.data(), scratch.data());
+  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), begin.data(), nullptr, nullptr);
+  ASSERT_EQ(begin[grid.key_count()], n);
   ASSERT_TRUE(std::is_sorted(key.begin(), key.end()));
   // reorder positions like the stepper does
   for (int d = 0; d < D; ++d) {
-    std::vector<double> a(n), b(n);
-    for (uint32_t i = 0; i < n; ++i) {
-      a[i] = pos[d][perm[i]];
-      b[i] = rel[d][perm[i]];
-    }
+    std::vector<double> a(n);
+    for (uint32_t i = 0; i < n; ++i) a[i] = pos[d][perm[i]];
     pos[d] = a;
-    rel[d] = b;
-    v.pos[d] = pos[d].data();
-    v.rel[d] = rel[d].data();
+  }
+  {
+    std::vector<Lanes4<double>> a(n);
+    for (uint32_t i = 0; i < n; ++i) a[i] = xr[perm[i]];
+    xr = a;
   }
   {
     std::vector<uint32_t> t(n);
@@ -127,30 +126,41 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       }
       if (r2 < support2) brute.insert(j);
     }
-    std::set<uint32_t> found;
-    for_each_neighbour(grid, start.data(), end.data(), key[i], [&](uint32_t j, const Vec<double, D>& shift) {
-      if (j == i) return;
-      double r2 = 0;
-      for (int d = 0; d < D; ++d) {
-        const double dx = rel[d][i] - rel[d][j] + shift[d];
-        r2 += dx * dx;
-      }
-      if (r2 < support2) {
-        EXPECT_TRUE(found.insert(j).second) << "neighbour " << j << " of " << i << " visited twice";
-      }
-    });
-    EXPECT_EQ(found, brute) << "particle " << i;
+    for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
+      std::set<uint32_t> found;
+      for_each_neighbour(
+          grid, begin.data(), key[i],
+          [&](uint32_t j, const Vec<double, D>& shift) {
+            if (j == i) return;
+            double r2 = 0;
+            for (int d = 0; d < D; ++d) {
+              const double dx = xr[i].c[d] - xr[j].c[d] + shift[d];
+              r2 += dx * dx;
+            }
+            if (r2 < support2) {
+              EXPECT_TRUE(found.insert(j).second) << "neighbour " << j << " of " << i << " visited twice";
+            }
+          },
+          which);
+      std::set<uint32_t> expected;
+      for (uint32_t j : brute)
+        if (which == Candidates::fluid_and_walls || Tag::is_fluid(tag[j])) expected.insert(j);
+      EXPECT_EQ(found, expected) << "particle " << i << (which == Candidates::fluid_only ? ", fluid only" : "");
+    }
     pairs += brute.size();
   }
   EXPECT_GT(pairs, n) << "the test should exercise many pairs";
 }
 
-// Both sweeps (cells of one support with cell-relative positions, as on the GPU; cells of half a support
-// swept by rows with origin-relative positions, as on the CPU) and the two mixed ones.
+// Every sweep: cells of one or half a support; positions relative to their cell (the GPU's storage), swept
+// by rows or cell by cell, or relative to the domain origin (the CPU's), swept by rows.
 template <int D>
 void check_all_sweeps(const bool periodic[3], uint32_t n, unsigned seed) {
-  for (int reach : {1, 2})
-    for (bool rel : {true, false}) check_against_brute_force<D>(periodic, n, seed, reach, rel);
+  for (int reach : {1, 2}) {
+    check_against_brute_force<D>(periodic, n, seed, reach, true, true);
+    check_against_brute_force<D>(periodic, n, seed, reach, true, false);
+    check_against_brute_force<D>(periodic, n, seed, reach, false, true);
+  }
 }
 
 }  // namespace

@@ -60,18 +60,23 @@ class OmpExec {
   }
 
   // Stable counting sort of keys in [0, nkeys): keys are sorted in place, perm[i] is the old index of
-  // the particle now at i, and [cell_start[k], cell_end[k]) is the range of key k. (The n-word scratch
-  // the GPU sort needs is not used here.)
-  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start, uint32_t* cell_end,
-                  uint32_t* /*scratch*/) {
+  // the particle now at i, and key k is [cell_begin[k], cell_begin[k + 1]) (nkeys + 1 entries). (The
+  // scratch words the GPU sort needs are not used here.)
+  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_begin,
+                  uint32_t* /*scratch_keys*/, uint32_t* /*scratch_values*/) {
     count_.assign(nkeys + 1, 0u);
     for (uint32_t i = 0; i < n; ++i) ++count_[keys[i] + 1];
     for (uint32_t k = 0; k < nkeys; ++k) count_[k + 1] += count_[k];
-    std::memcpy(cell_start, count_.data(), nkeys * sizeof(uint32_t));
+    std::memcpy(cell_begin, count_.data(), (nkeys + 1) * sizeof(uint32_t));
     for (uint32_t i = 0; i < n; ++i) perm[count_[keys[i]]++] = i;
-    std::memcpy(cell_end, count_.data(), nkeys * sizeof(uint32_t));
     for (uint32_t k = 0; k < nkeys; ++k)
-      for (uint32_t i = cell_start[k]; i < cell_end[k]; ++i) keys[i] = k;
+      for (uint32_t i = cell_begin[k]; i < cell_begin[k + 1]; ++i) keys[i] = k;
+  }
+
+  template <class T>
+  void copy(T* dst, const T* src, uint32_t n) {
+#pragma omp parallel for num_threads(threads_) schedule(static)
+    for (int64_t i = 0; i < static_cast<int64_t>(n); ++i) dst[i] = src[i];
   }
 
   template <class T>

@@ -3,6 +3,11 @@
 // in a fixed order (deterministic), and a CUB radix sort by cell key.
 #include <cuda_runtime.h>
 
+#include <thrust/binary_search.h>
+#include <thrust/device_ptr.h>
+#include <thrust/execution_policy.h>
+#include <thrust/iterator/counting_iterator.h>
+
 #include <cub/device/device_radix_sort.cuh>
 #include <stdexcept>
 #include <string>
@@ -67,15 +72,6 @@ __global__ inline void iota_kernel(uint32_t* p, uint32_t n) {
   if (i < n) p[i] = i;
 }
 
-__global__ inline void cell_range_kernel(const uint32_t* __restrict__ keys, uint32_t n, uint32_t* cell_start,
-                                         uint32_t* cell_end) {
-  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
-  if (i >= n) return;
-  const uint32_t k = keys[i];
-  if (i == 0 || keys[i - 1] != k) cell_start[k] = i;
-  if (i == n - 1 || keys[i + 1] != k) cell_end[k] = i + 1;
-}
-
 constexpr int kReduceThreads = 256;
 constexpr int kReduceBlocks = 512;
 
@@ -118,7 +114,7 @@ class CudaExec {
   }
   // Bytes requested through alloc and held as sort scratch (buffers replaced by moves are not subtracted:
   // the Stepper allocates each array once).
-  size_t allocated_bytes() const { return bytes_ + sort_bytes_; }
+  size_t allocated_bytes() const { return bytes_ + sort_temp_bytes_; }
   template <class T>
   void upload(Buffer<T>& dst, const T* src, size_t n) {
     cuda_check(cudaMemcpyAsync(dst.data(), src, n * sizeof(T), cudaMemcpyHostToDevice, stream_), "upload");
@@ -161,37 +157,37 @@ class CudaExec {
     return r;
   }
 
-  // CUB radix sort of (key, index) pairs in double-buffer mode, whose scratch is tiny; only the bits
-  // that cell keys use are sorted. The alternate key buffer is the caller's scratch (n words it does not
-  // need across the call): one array less per particle.
-  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_start, uint32_t* cell_end,
-                  uint32_t* scratch) {
-    if (sort_n_ < n) {
-      iota_ = Buffer<uint32_t>(n);
-      sort_n_ = n;
-      sort_bytes_ = n * sizeof(uint32_t) + sort_temp_bytes_;
-    }
-    iota_kernel<<<blocks(n), kThreads, 0, stream_>>>(iota_.data(), n);
+  // CUB radix sort of (key, index) pairs in double-buffer mode, whose own scratch is tiny; only the bits
+  // that cell keys use are sorted. The alternate keys and values are the caller's scratch (2 n words it
+  // does not need across the call). Then key k's range starts at the first sorted key >= k (a vectorised
+  // binary search, Thrust's lower_bound), for k = 0 .. nkeys: nkeys + 1 entries, the last one n.
+  void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_begin,
+                  uint32_t* scratch_keys, uint32_t* scratch_values) {
+    iota_kernel<<<blocks(n), kThreads, 0, stream_>>>(perm, n);
     check_launch("iota");
     int end_bit = 1;
     while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
-    cub::DoubleBuffer<uint32_t> k(keys, scratch), v(iota_.data(), perm);
+    cub::DoubleBuffer<uint32_t> k(keys, scratch_keys), v(perm, scratch_values);
     size_t temp = 0;
     cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, k, v, n, 0, end_bit, stream_), "SortPairs size");
     if (temp > sort_temp_bytes_) {
       sort_temp_ = Buffer<unsigned char>(temp);
       sort_temp_bytes_ = temp;
-      sort_bytes_ = n * sizeof(uint32_t) + temp;
     }
     cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, k, v, n, 0, end_bit, stream_), "SortPairs");
     if (k.Current() != keys)
       cuda_check(cudaMemcpyAsync(keys, k.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "keys");
     if (v.Current() != perm)
       cuda_check(cudaMemcpyAsync(perm, v.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "perm");
-    cuda_check(cudaMemsetAsync(cell_start, 0, nkeys * sizeof(uint32_t), stream_), "memset");
-    cuda_check(cudaMemsetAsync(cell_end, 0, nkeys * sizeof(uint32_t), stream_), "memset");
-    cell_range_kernel<<<blocks(n), kThreads, 0, stream_>>>(keys, n, cell_start, cell_end);
+    thrust::lower_bound(thrust::cuda::par_nosync.on(stream_), thrust::device_pointer_cast(keys),
+                        thrust::device_pointer_cast(keys) + n, thrust::counting_iterator<uint32_t>(0),
+                        thrust::counting_iterator<uint32_t>(nkeys + 1), thrust::device_pointer_cast(cell_begin));
     check_launch("cell ranges");
+  }
+
+  template <class T>
+  void copy(T* dst, const T* src, uint32_t n) {
+    if (n) cuda_check(cudaMemcpyAsync(dst, src, n * sizeof(T), cudaMemcpyDeviceToDevice, stream_), "copy");
   }
 
   template <class T>
@@ -209,9 +205,7 @@ class CudaExec {
   cudaStream_t stream_ = nullptr;
   Buffer<unsigned char> reduce_buf_, sort_temp_;
   size_t reduce_bytes_ = 0, sort_temp_bytes_ = 0;
-  Buffer<uint32_t> iota_;
-  uint32_t sort_n_ = 0;
-  size_t bytes_ = 0, sort_bytes_ = 0;
+  size_t bytes_ = 0;
 };
 
 }  // namespace porosph

@@ -1,0 +1,49 @@
+#pragma once
+// Four values of one particle stored side by side (a position and its density, a velocity and its
+// pressure): a neighbour's state is then two 16-byte loads on the GPU instead of eight scattered 4-byte
+// ones, which is what bounds the pair sweeps.
+#include "core/vec.hpp"
+
+namespace porosph {
+
+template <class Real>
+struct alignas(4 * sizeof(Real)) Lanes4 {
+  Real c[4];
+
+  // Lanes 0..D-1 as a vector, and the fourth lane.
+  template <int D>
+  PSPH_HD Vec<Real, D> head() const {
+    Vec<Real, D> v;
+    for (int d = 0; d < D; ++d) v[d] = c[d];
+    return v;
+  }
+  PSPH_HD Real last() const { return c[3]; }
+
+  template <int D>
+  PSPH_HD static Lanes4 make(const Vec<Real, D>& v, Real w) {
+    Lanes4 a;
+    for (int d = 0; d < 3; ++d) a.c[d] = d < D ? v[d] : Real(0);
+    a.c[3] = w;
+    return a;
+  }
+};
+
+// A neighbour's four values in one read-only load (see read_only in core/hd.hpp).
+PSPH_HD Lanes4<float> read_only(const Lanes4<float>* p) {
+#if PSPH_DEVICE_CODE
+  const float4 v = __ldg(reinterpret_cast<const float4*>(p));
+  return Lanes4<float>{{v.x, v.y, v.z, v.w}};
+#else
+  return *p;
+#endif
+}
+PSPH_HD Lanes4<double> read_only(const Lanes4<double>* p) {
+#if PSPH_DEVICE_CODE
+  const double2 a = __ldg(reinterpret_cast<const double2*>(p)), b = __ldg(reinterpret_cast<const double2*>(p) + 1);
+  return Lanes4<double>{{a.x, a.y, b.x, b.y}};
+#else
+  return *p;
+#endif
+}
+
+}  // namespace porosph
