@@ -24,7 +24,10 @@ struct Neighbour {
   Vec<Real, D> v;  // a wall's ghost velocity
 };
 
-template <int D, class Real>
+// Multiphase false: a sweep of a case without any multiphase term (adaptive h, walls of several phases,
+// harmonic viscosity, pairwise forces, shifting), for which they are constant false and compiled out:
+// fewer registers on the GPU, so more warps in flight.
+template <int D, class Real, bool Multiphase = true>
 struct PairTerms {
   using V = Vec<Real, D>;
   using PV = ParticleView<D, Real>;
@@ -36,6 +39,12 @@ struct PairTerms {
   V vi;
   Real rho_i, p_i, c_i, mu_i, h_i, inv_m_i;
 
+  PSPH_HD bool variable_h() const { return Multiphase && s.mp.variable_h; }
+  PSPH_HD bool multiphase_walls() const { return Multiphase && s.mp.multiphase_walls; }
+  PSPH_HD bool harmonic_viscosity() const { return Multiphase && s.mp.harmonic_viscosity; }
+  PSPH_HD bool pairwise() const { return Multiphase && s.mp.pairwise; }
+  PSPH_HD bool shifting() const { return Multiphase && s.mp.shifting; }
+
   PSPH_HD PairTerms(const ParticleView<D, Real>& p_, const SphParams<D, Real>& s_, uint32_t i_)
       : p(p_), s(s_), i(i_), phase_i(Tag::phase(p_.tag[i_])), ph_i(s_.phase[phase_i]) {
     const Lanes4<Real> vp = p.vp[i];
@@ -44,11 +53,14 @@ struct PairTerms {
     rho_i = p.rho(i);
     c_i = ph_i.eos.c0;
     mu_i = rho_i * ph_i.nu;
-    h_i = s.mp.variable_h ? p.hsml[i] : s.h;
-    inv_m_i = s.mp.pairwise ? Real(1) / p.mass[i] : Real(0);
+    h_i = variable_h() ? p.hsml[i] : s.h;
+    inv_m_i = pairwise() ? Real(1) / p.mass[i] : Real(0);
   }
 
-  PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const { return pair_kernel(s, h_i, p.hsml, j, r2); }
+  PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const {
+    if (!variable_h()) return PairKernel<D, Real>{s.kernel, s.kernel.f(r2), s.eta2};
+    return pair_kernel(s, h_i, p.hsml, j, r2);
+  }
 
   // The state of neighbour j (rho_j from its position slot).
   PSPH_HD Neighbour<D, Real> neighbour(uint32_t j, Real rho_j) const {
@@ -61,7 +73,7 @@ struct PairTerms {
     nb.p = vp.c[3];
     nb.m = read_only(p.mass + j);
     nb.rho = rho_j;
-    if (!nb.fluid && s.mp.multiphase_walls) {
+    if (!nb.fluid && multiphase_walls()) {
       const uint32_t phase_w = Tag::phase(nb.tag);
       if (phase_w != phase_i) wall_as_phase(ph_i.eos, s.phase[phase_w].eos, nb.p, nb.m, nb.rho);
     }
@@ -76,7 +88,7 @@ struct PairTerms {
     drho += continuity_pair(s.continuity_form, nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     if (nb.fluid && s.density_diffusion == DensityDiffusion::molteni && Tag::phase(nb.tag) == phase_i) {
-      const Real delta_h_c0 = s.mp.variable_h ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
+      const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
       drho += density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
     }
   }
@@ -95,15 +107,15 @@ struct PairTerms {
     acc += rij * (coef * k.f);
     if (s.laminar) {
       Real mu_a = mu_i, mu_b = rho_j * ph_j.nu;
-      if (s.mp.harmonic_viscosity) mu_a = mu_b = harmonic_viscosity(mu_a, mu_b);
+      if (harmonic_viscosity()) mu_a = mu_b = porosph::harmonic_viscosity(mu_a, mu_b);
       acc += vij * laminar_viscosity_pair(m_j, mu_a, mu_b, rho_i, rho_j, r2 * k.f, r2, k.eta2);
     }
     if (s.xsph && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
-    if (s.mp.pairwise) {
+    if (pairwise()) {
       const Real s_ij = nb.fluid ? s.mp.s_fluid[phase_i][Tag::phase(nb.tag)] : s.mp.s_wall[phase_i][Tag::group(nb.tag)];
       if (s_ij != Real(0)) acc += rij * pairwise_force_pair(s_ij, r2, Real(0.5) * k.w.inv_h, inv_m_i);
     }
-    if (s.mp.shifting) sh.add(m_j / rho_j, k.f, rij, r2, nb.fluid && Tag::phase(nb.tag) != phase_i);
+    if (shifting()) sh.add(m_j / rho_j, k.f, rij, r2, nb.fluid && Tag::phase(nb.tag) != phase_i);
   }
 };
 

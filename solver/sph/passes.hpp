@@ -10,7 +10,8 @@ namespace porosph {
 
 enum class Sums { continuity = 1, momentum = 2, both = 3 };
 
-template <int D, class Real, Sums What>
+// Multiphase: see PairTerms (false: the case has no multiphase term, which the sweep then leaves out).
+template <int D, class Real, Sums What, bool Multiphase = true>
 struct FluidPass {
   ParticleView<D, Real> p;
   SphParams<D, Real> s;
@@ -21,7 +22,7 @@ struct FluidPass {
     if (!Tag::is_fluid(p.tag[i]) || p.key[i] == p.grid.lost_key()) return;
     constexpr bool do_cont = (static_cast<int>(What) & 1) != 0;
     constexpr bool do_mom = (static_cast<int>(What) & 2) != 0;
-    const PairTerms<D, Real> t(p, s, i);
+    const PairTerms<D, Real, Multiphase> t(p, s, i);
     const V ri = p.rel(i);
     Real drho = Real(0);
     V acc = V::zero(), xs = V::zero();
@@ -42,7 +43,7 @@ struct FluidPass {
       else
         p.set_acc(i, acc);
       if (s.xsph) PV::store(p.xsph, i, xs);
-      if (s.mp.shifting)
+      if (t.shifting())
         PV::store(p.shift, i,
                   sh.velocity(s.mp.shift_a * t.h_i, sqrt_of(norm2(t.vi)), s.mp.shift_surface_threshold,
                               s.mp.shift_free_surface, s.mp.shift_interface));
@@ -50,11 +51,18 @@ struct FluidPass {
   }
 };
 
+template <int D, class Real, bool Multiphase = true>
+using ContinuityPass = FluidPass<D, Real, Sums::continuity, Multiphase>;
+template <int D, class Real, bool Multiphase = true>
+using MomentumPass = FluidPass<D, Real, Sums::momentum, Multiphase>;
+template <int D, class Real, bool Multiphase = true>
+using FusedPass = FluidPass<D, Real, Sums::both, Multiphase>;
+
+// Whether a case needs the multiphase terms of the fluid sweeps (FluidPass<..., true>).
 template <int D, class Real>
-using ContinuityPass = FluidPass<D, Real, Sums::continuity>;
-template <int D, class Real>
-using MomentumPass = FluidPass<D, Real, Sums::momentum>;
-template <int D, class Real>
-using FusedPass = FluidPass<D, Real, Sums::both>;
+PSPH_HD bool has_multiphase_terms(const SphParams<D, Real>& s) {
+  const auto& m = s.mp;
+  return m.variable_h || m.multiphase_walls || m.harmonic_viscosity || m.pairwise || m.shifting;
+}
 
 }  // namespace porosph

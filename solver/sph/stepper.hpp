@@ -96,7 +96,7 @@ class Stepper {
     lap(StageTimes::species);
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
-    exec_.for_each(n_, FusedPass<D, Real>{v, params_});
+    sweep<FusedPass>();
     lap(StageTimes::momentum);
     exec_.for_each(n_, VerletUpdateFunctor<D, Real>{v, params_, prev_.data(), dt, verlet_count_ % verlet_reset_ == 0});
     ++verlet_count_;
@@ -110,13 +110,13 @@ class Stepper {
     update_smoothing_length();
     species_.step(v, params_, dt, nullptr);
     lap(StageTimes::species);
-    exec_.for_each(n_, ContinuityPass<D, Real>{v, params_});
+    sweep<ContinuityPass>();
     lap(StageTimes::continuity);
     exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
     lap(StageTimes::integrate);
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
-    exec_.for_each(n_, MomentumPass<D, Real>{v, params_});
+    sweep<MomentumPass>();
     lap(StageTimes::momentum);
     exec_.for_each(n_, AdvanceFunctor<D, Real>{v, params_, dt});
     lap(StageTimes::integrate);
@@ -296,6 +296,15 @@ class Stepper {
     const Real log_mean = static_cast<Real>(ls.count ? ls.sum / static_cast<double>(ls.count) : 0.0);
     exec_.for_each(n_, SmoothingLengthUpdate<D, Real>{v, params_, log_mean});
     lap(StageTimes::neighbours);
+  }
+
+  // A fluid sweep, built without the multiphase terms when the case has none.
+  template <template <int, class, bool> class Pass>
+  void sweep() {
+    if (has_multiphase_terms(params_))
+      exec_.for_each(n_, Pass<D, Real, true>{view(), params_});
+    else
+      exec_.for_each(n_, Pass<D, Real, false>{view(), params_});
   }
 
   StepStats compute_stats() {
