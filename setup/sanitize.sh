@@ -5,8 +5,15 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
-cmake --preset asan -DPOROSPH_ENABLE_GMSH=OFF >/dev/null
-cmake --build --preset asan -j "$(nproc)" --target unit_tests multiphase_unit_tests porosph >/dev/null
+log=$(mktemp)
+if ! { cmake --preset asan -DPOROSPH_ENABLE_GMSH=OFF && cmake --build --preset asan -j "$(nproc)" \
+  --target unit_tests multiphase_unit_tests porosph; } >"$log" 2>&1; then
+  tail -40 "$log" >&2
+  echo "sanitize: the ASan + UBSan build (build-asan/) failed; its last lines are above" >&2
+  rm -f "$log"
+  exit 1
+fi
+rm -f "$log"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 build-asan/tests/unit_tests --gtest_brief=1
 build-asan/tests/multiphase_unit_tests --gtest_brief=1
