@@ -136,8 +136,8 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
   }
 #if !PSPH_DEVICE_CODE
   // Positions relative to the domain origin: a shift is only a periodic image, and the cells of one
-  // x-row are consecutive keys whose particles form one index range (cell_start/cell_end of a counting
-  // sort are prefix sums, so empty cells do not break the range).
+  // x-row are consecutive keys whose particles form one index range (cell_begin holds a counting
+  // sort's prefix sums, so empty cells do not break the range).
   int c[D];
   g.cell_of_key(own_key, c);
   const int R = g.reach;
