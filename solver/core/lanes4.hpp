@@ -10,15 +10,13 @@ template <class Real>
 struct alignas(4 * sizeof(Real)) Lanes4 {
   Real c[4];
 
-  // Lanes 0..D-1 as a vector, and the fourth lane.
+  // Lanes 0..D-1 as a vector.
   template <int D>
   PSPH_HD Vec<Real, D> head() const {
     Vec<Real, D> v;
     for (int d = 0; d < D; ++d) v[d] = c[d];
     return v;
   }
-  PSPH_HD Real last() const { return c[3]; }
-
   template <int D>
   PSPH_HD static Lanes4 make(const Vec<Real, D>& v, Real w) {
     Lanes4 a;
@@ -37,13 +35,7 @@ PSPH_HD Lanes4<float> read_only(const Lanes4<float>* p) {
   return *p;
 #endif
 }
-PSPH_HD Lanes4<double> read_only(const Lanes4<double>* p) {
-#if PSPH_DEVICE_CODE
-  const double2 a = __ldg(reinterpret_cast<const double2*>(p)), b = __ldg(reinterpret_cast<const double2*>(p) + 1);
-  return Lanes4<double>{{a.x, a.y, b.x, b.y}};
-#else
-  return *p;
-#endif
-}
+// (double: the CPU backend only, a plain load)
+PSPH_HD Lanes4<double> read_only(const Lanes4<double>* p) { return *p; }
 
 }  // namespace porosph

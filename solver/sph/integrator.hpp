@@ -73,7 +73,7 @@ struct VerletUpdateFunctor {
     const uint32_t t = p.tag[i];
     if (Tag::is_fluid(t)) {
       const Real dtr = static_cast<Real>(dt);
-      const Lanes4<Real> ad = p.ad[i], old = prev[i], x = p.xr[i];
+      const Lanes4<Real> ad = p.ad[i], old = prev[i];
       const Vec<Real, D> v = p.vel(i);
       Vec<Real, D> v_new;
       for (int d = 0; d < D; ++d) {
@@ -83,7 +83,7 @@ struct VerletUpdateFunctor {
         v_new[d] = euler ? v[d] + dtr * a : old.c[d] + Real(2) * dtr * a;
       }
       p.set_vel(i, v_new);
-      const Real r = x.c[3];
+      const Real r = p.rho(i);
       p.set_rho(i, euler ? r + dtr * ad.c[3] : old.c[3] + Real(2) * dtr * ad.c[3]);
       prev[i] = Lanes4<Real>::template make<D>(v, r);
     } else {

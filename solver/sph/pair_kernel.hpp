@@ -13,11 +13,13 @@ struct PairKernel {
   Real eta2;            // 0.01 h_ij^2, the regularisation of 1/r^2
 };
 
+// variable_h: the case's s.mp.variable_h, or a constant false from a sweep built without it (PairTerms);
 // h_i: the smoothing length of i (s.h when fixed); hsml: every particle's (null when fixed).
 template <int D, class Real>
-PSPH_HD PairKernel<D, Real> pair_kernel(const SphParams<D, Real>& s, Real h_i, const Real* hsml, uint32_t j, Real r2) {
+PSPH_HD PairKernel<D, Real> pair_kernel(const SphParams<D, Real>& s, bool variable_h, Real h_i, const Real* hsml,
+                                        uint32_t j, Real r2) {
   PairKernel<D, Real> k;
-  if (!s.mp.variable_h) {
+  if (!variable_h) {
     k.w = s.kernel;
     k.eta2 = s.eta2;
   } else {

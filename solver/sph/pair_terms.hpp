@@ -17,7 +17,7 @@ namespace porosph {
 // position (for_each_neighbour_within), velocity and pressure in one slot, then tag and mass.
 template <int D, class Real>
 struct Neighbour {
-  uint32_t j, tag;
+  uint32_t tag;
   bool fluid;
   Real m, rho;  // as i sees them (a wall of another phase acts as i's phase)
   Real p;
@@ -30,7 +30,6 @@ struct Neighbour {
 template <int D, class Real, bool Multiphase = true>
 struct PairTerms {
   using V = Vec<Real, D>;
-  using PV = ParticleView<D, Real>;
 
   const ParticleView<D, Real>& p;
   const SphParams<D, Real>& s;
@@ -58,14 +57,12 @@ struct PairTerms {
   }
 
   PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const {
-    if (!variable_h()) return PairKernel<D, Real>{s.kernel, s.kernel.f(r2), s.eta2};
-    return pair_kernel(s, h_i, p.hsml, j, r2);
+    return pair_kernel(s, variable_h(), h_i, p.hsml, j, r2);
   }
 
   // The state of neighbour j (rho_j from its position slot).
   PSPH_HD Neighbour<D, Real> neighbour(uint32_t j, Real rho_j) const {
     Neighbour<D, Real> nb;
-    nb.j = j;
     nb.tag = read_only(p.tag + j);
     nb.fluid = Tag::is_fluid(nb.tag);
     const Lanes4<Real> vp = read_only(p.vp + j);

@@ -31,7 +31,6 @@ struct ParticleView {
   PSPH_HD V rel(uint32_t i) const { return xr[i].template head<D>(); }
   PSPH_HD Real rho(uint32_t i) const { return xr[i].c[3]; }
   PSPH_HD V vel(uint32_t i) const { return vp[i].template head<D>(); }
-  PSPH_HD Real pressure(uint32_t i) const { return vp[i].c[3]; }
   PSPH_HD V acc(uint32_t i) const { return ad[i].template head<D>(); }
   PSPH_HD Real drho(uint32_t i) const { return ad[i].c[3]; }
 

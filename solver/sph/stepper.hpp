@@ -178,22 +178,24 @@ class Stepper {
                                   std::to_string(D) + "D with " + std::to_string(8 * sizeof(Real)) + "-bit reals");
     allocate(st.n);
     verlet_count_ = st.counter;
+    auto find = [&](const std::string& name) -> const StateArray* {
+      for (const auto& x : st.arrays)
+        if (x.name == name) return &x;
+      return nullptr;
+    };
     size_t used = 0;
     for_each_state_array([&](const std::string& name, auto& buf) {
       using T = typename std::remove_reference_t<decltype(buf)>::value_type;
-      const StateArray* a = nullptr;
-      for (const auto& x : st.arrays)
-        if (x.name == name) a = &x;
+      const StateArray* a = find(name);
       if (!a || a->element_size != sizeof(T) || a->bytes.size() != size_t(n_) * sizeof(T))
         throw std::invalid_argument("the checkpoint lacks array '" + name + "' of " + std::to_string(n_) +
                                     " elements of " + std::to_string(sizeof(T)) + " bytes");
       exec_.upload(buf, reinterpret_cast<const T*>(a->bytes.data()), n_);
       ++used;
     });
-    const StateArray* stats = nullptr;
-    for (const auto& x : st.arrays)
-      if (x.name == "step_stats" && x.bytes.size() == sizeof(StepStats)) stats = &x;
-    if (!stats) throw std::invalid_argument("the checkpoint lacks the statistics of its last step ('step_stats')");
+    const StateArray* stats = find("step_stats");
+    if (!stats || stats->bytes.size() != sizeof(StepStats))
+      throw std::invalid_argument("the checkpoint lacks the statistics of its last step ('step_stats')");
     std::memcpy(&last_stats_, stats->bytes.data(), sizeof(StepStats));
     if (used + 1 != st.arrays.size())
       throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");

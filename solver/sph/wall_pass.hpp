@@ -40,7 +40,7 @@ struct WallPassFunctor {
         p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i,
         [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
           const uint32_t tj = read_only(p.tag + j);
-          const Real w = pair_kernel(s, h_i, p.hsml, j, r2).w.w(r2);
+          const Real w = pair_kernel(s, s.mp.variable_h, h_i, p.hsml, j, r2).w.w(r2);
           // j's velocity lanes one by one: its pressure lane is being written by j's own thread
           sums.add(w, fluid_pressure(p, s, j, tj, rho_j), p.vel(j), rho_j, rij);
         },
