@@ -61,6 +61,19 @@ PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key
   });
 }
 
+// The x-cells within reach of cell cx, as runs of consecutive cells in increasing offset: wrapped from
+// the far end, in range, wrapped from the start (the first and last only in a periodic x). run(xa, xb,
+// dxa): cells xa..xb, dxa being the offset of xa from cx before wrapping.
+template <int D, class Real, class Run>
+PSPH_HD void for_each_x_run(const CellGrid<D, Real>& g, int cx, Run&& run) {
+  const int nx = g.ncell[0], R = g.reach;
+  const bool px = g.periodic(0);
+  if (px && cx - R < 0) run(cx - R + nx, nx - 1, -R);
+  const int xa = cx - R < 0 ? 0 : cx - R;
+  run(xa, cx + R >= nx ? nx - 1 : cx + R, xa - cx);
+  if (px && cx + R >= nx) run(0, cx + R - nx, nx - cx);
+}
+
 // Cell-relative storage, swept by rows: the adjacent cells of one x-row are consecutive keys, so their
 // particles are one index range, walked in one loop that steps the x-shift at each cell boundary. The
 // particles, their order and their shifts are those of for_each_adjacent_cell (same sums, bit for bit);
@@ -68,24 +81,9 @@ PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                        int blocks, Visit&& visit) {
-  const int nx = g.ncell[0], R = g.reach;
-  const bool px = g.periodic(0);
   const uint32_t T = g.total_cells;
   for_each_adjacent_row(g, own_key, [&](uint32_t row, int cx, Vec<Real, D> shift) {
-    // up to three x-segments in increasing dx: wrapped from the far end, in range, wrapped from the start
-    for (int seg = 0; seg < 3; ++seg) {
-      int xa, xb, dxa;
-      if (seg == 0) {
-        if (!px || cx - R >= 0) continue;
-        xa = cx - R + nx, xb = nx - 1, dxa = -R;
-      } else if (seg == 1) {
-        xa = cx - R < 0 ? 0 : cx - R;
-        xb = cx + R >= nx ? nx - 1 : cx + R;
-        dxa = xa - cx;
-      } else {
-        if (!px || cx + R < nx) continue;
-        xa = 0, xb = cx + R - nx, dxa = nx - cx;
-      }
+    for_each_x_run(g, cx, [&](int xa, int xb, int dxa) {
       for (int block = 0; block < blocks; ++block) {
         const uint32_t k0 = row + static_cast<uint32_t>(xa) + static_cast<uint32_t>(block) * T;
         const uint32_t end = read_only(cell_begin + k0 + static_cast<uint32_t>(xb - xa) + 1);
@@ -101,7 +99,7 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
           visit(j, shift);
         }
       }
-    }
+    });
   });
 }
 
@@ -162,36 +160,19 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
         n[d] = v;
       }
       if (!valid) continue;
-      // the x-range, split where it wraps
-      const int x0 = c[0] - R, x1 = c[0] + R, nx = g.ncell[0];
-      int seg_lo[3], seg_hi[3];
-      Real seg_shift[3];
-      int nseg = 0;
-      if (!g.periodic(0)) {
-        seg_lo[0] = x0 < 0 ? 0 : x0;
-        seg_hi[0] = x1 >= nx ? nx - 1 : x1;
-        seg_shift[0] = Real(0);
-        nseg = 1;
-      } else {
-        if (x0 < 0) {
-          seg_lo[nseg] = x0 + nx, seg_hi[nseg] = nx - 1, seg_shift[nseg++] = static_cast<Real>(g.length[0]);
-        }
-        seg_lo[nseg] = x0 < 0 ? 0 : x0, seg_hi[nseg] = x1 >= nx ? nx - 1 : x1, seg_shift[nseg++] = Real(0);
-        if (x1 >= nx) {
-          seg_lo[nseg] = 0, seg_hi[nseg] = x1 - nx, seg_shift[nseg++] = -static_cast<Real>(g.length[0]);
-        }
-      }
-      for (int sgm = 0; sgm < nseg; ++sgm) {
-        shift[0] = seg_shift[sgm];
-        n[0] = seg_lo[sgm];
+      // the x-range, split where it wraps: a wrapped run sees the periodic image one length away
+      for_each_x_run(g, c[0], [&](int xa, int xb, int dxa) {
+        const int wrap = xa - c[0] - dxa;  // +nx, 0 or -nx
+        shift[0] = wrap > 0 ? static_cast<Real>(g.length[0]) : wrap < 0 ? -static_cast<Real>(g.length[0]) : Real(0);
+        n[0] = xa;
         const uint32_t k0 = g.key_of(n);
-        n[0] = seg_hi[sgm];
+        n[0] = xb;
         const uint32_t k1 = g.key_of(n);
         for (int block = 0; block < blocks; ++block) {
           const uint32_t j1 = cell_begin[k1 + 1 + static_cast<uint32_t>(block) * T];
           for (uint32_t j = cell_begin[k0 + static_cast<uint32_t>(block) * T]; j < j1; ++j) visit(j, shift);
         }
-      }
+      });
     }
   }
 #endif
