@@ -100,6 +100,11 @@ part_bench() {
     "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
       --cell-by-cell 2>&1 | tee -a "$out/summary.txt"
   done
+  for r in ${BENCH_REACHES:-1 2}; do
+    log "dambreak3d dp=0.0035 --reach $r --no-cull (every adjacent cell, also those beyond reach)"
+    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
+      --no-cull 2>&1 | tee -a "$out/summary.txt"
+  done
   for r in 1 2; do
     log "porous_channel2d --reach $r"
     "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 --reach $r 2>&1 |

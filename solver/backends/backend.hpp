@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "neighbours/sweep_options.hpp"
 #include "sph/particle_set.hpp"
 #include "sph/physics_setup.hpp"
 #include "sph/step_stats.hpp"
@@ -42,13 +43,16 @@ struct BackendOptions {
   int reach = 0;               // neighbour cells per support (1 or 2); 0: the backend's default
   bool cell_by_cell = false;   // cell-relative storage (cuda, cpu-float): sweep adjacent cells one by one,
                                // not by rows (the same sums; for benchmarks)
+  bool no_cull = false;        // sweep every adjacent cell, also those beyond a particle's reach (the same
+                               // sums; for benchmarks)
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);
-std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach = 0);
+std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach = 0,
+                                          SweepOptions sweep = {});
 std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach = 0,
-                                                bool row_sweep = true);
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach = 0, bool row_sweep = true);
+                                                SweepOptions sweep = {});
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach = 0, SweepOptions sweep = {});
 bool cuda_backend_compiled();
 bool cuda_device_available(std::string* why = nullptr);
 

@@ -4,12 +4,13 @@ namespace porosph {
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt) {
   if (opt.reach < 0 || opt.reach > 2) throw std::invalid_argument("neighbour cells per support must be 1 or 2");
-  if (opt.device == "cpu") return make_cpu_backend(setup, opt.threads, opt.reach);
-  if (opt.device == "cpu-float") return make_cpu_float_backend(setup, opt.threads, opt.reach, !opt.cell_by_cell);
+  const SweepOptions sweep{!opt.cell_by_cell, !opt.no_cull};
+  if (opt.device == "cpu") return make_cpu_backend(setup, opt.threads, opt.reach, sweep);
+  if (opt.device == "cpu-float") return make_cpu_float_backend(setup, opt.threads, opt.reach, sweep);
   if (opt.device == "cuda") {
     std::string why;
     if (!cuda_device_available(&why)) throw BackendUnavailable("--device cuda: " + why);
-    return make_cuda_backend(setup, opt.gpu, opt.reach, !opt.cell_by_cell);
+    return make_cuda_backend(setup, opt.gpu, opt.reach, sweep);
   }
   throw std::invalid_argument("unknown device '" + opt.device + "' (expected cpu or cuda)");
 }

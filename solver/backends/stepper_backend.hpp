@@ -11,9 +11,9 @@ template <int D, class Real, class Exec>
 class StepperBackend final : public Backend {
  public:
   StepperBackend(std::unique_ptr<Exec> exec, const PhysicsSetup& setup, std::string description, int reach,
-                 bool cell_relative, bool row_sweep = true)
+                 bool cell_relative, SweepOptions sweep = {})
       : exec_(std::move(exec)),
-        stepper_(*exec_, make_grid<D, Real>(setup, reach, cell_relative, row_sweep), make_sph_params<D, Real>(setup),
+        stepper_(*exec_, make_grid<D, Real>(setup, reach, cell_relative, sweep), make_sph_params<D, Real>(setup),
                  setup.integrator, setup.verlet_reset, make_species_params<Real>(setup)),
         description_(std::move(description)) {}
 

@@ -3,6 +3,7 @@
 // neighbours lie within `reach` cells of its own: (2 reach + 1)^D cells. In a periodic direction the
 // cell count divides the period exactly, which makes the periodic image of a neighbour a whole-cell shift.
 #include "core/vec.hpp"
+#include "neighbours/sweep_options.hpp"
 
 namespace porosph {
 
@@ -22,6 +23,9 @@ struct CellGrid {
   // With cell-relative storage: sweep each x-row of adjacent cells as one index range (true) or cell by
   // cell (false); the same pairs in the same order either way (neighbours/neighbour_loop.hpp).
   bool row_sweep = true;
+  // Skip the adjacent cells that lie wholly beyond a particle's search radius (neighbour_loop.hpp); the
+  // same pairs either way.
+  bool cull = true;
   uint32_t total_cells;  // cells in the grid
 
   PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }

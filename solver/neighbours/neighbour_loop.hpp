@@ -1,19 +1,61 @@
 #pragma once
 // Visits the neighbours of a particle: the particles of the cells around its own (cell_grid.hpp) that
-// lie within the kernel support. Positions are kept relative to their cell's corner, so the pair vector is
+// lie within the kernel support. On the GPU (and cpu-float) positions are kept relative to their cell's
+// corner, so the pair vector is
 //   r_ij = rel_i - rel_j + shift,  shift = -(cell offset) * cell size,
-// which also gives the nearest periodic image without any wrap logic in the physics.
+// which also gives the nearest periodic image without any wrap logic in the physics; the CPU keeps them
+// relative to the domain origin (double), and a shift is then only a periodic image.
 #include "core/lanes4.hpp"
 #include "neighbours/cell_grid.hpp"
 
 namespace porosph {
 
-// Calls row(row_key, cx, shift) for each existing x-row of cells adjacent to the own cell (periodic wrap
-// applied in y and z): row_key is the key of the row's cell x = 0, cx the own cell's x, and shift holds
-// the row's y (and z) shift. Scalar cell coordinates (no small arrays indexed in loops) keep everything in
+// Distance along one axis from a point at x (0 <= x < cs, from its own cell's corner) to the cell k cells
+// away.
+template <class Real>
+PSPH_HD Real cell_gap(int k, Real x, Real cs) {
+  return k > 0 ? static_cast<Real>(k) * cs - x : k < 0 ? x - static_cast<Real>(k + 1) * cs : Real(0);
+}
+
+// Storage relative to the cell corners: always on the GPU, which keeps the other branches out of its
+// kernels.
+template <int D, class Real>
+PSPH_HD bool cell_relative_storage(const CellGrid<D, Real>& g) {
+  return PSPH_DEVICE_CODE || g.cell_relative;
+}
+
+// What r_ij gains from a cell k cells away along d whose index the periodic wrap changed by `wrapped`
+// (+n for a cell below the start, -n past the end, 0 inside): the whole-cell shift for cell-relative positions, only
+// the periodic image for positions relative to the domain origin.
+template <int D, class Real>
+PSPH_HD Real cell_shift(const CellGrid<D, Real>& g, int d, int k, int wrapped) {
+  if (cell_relative_storage(g)) return -static_cast<Real>(k) * g.cell_size_r[d];
+  return wrapped > 0 ? static_cast<Real>(g.length[d]) : wrapped < 0 ? -static_cast<Real>(g.length[d]) : Real(0);
+}
+
+// The part of the adjacent cells a particle can reach: at is its offset from its own cell's corner, and a
+// cell whose nearest point lies farther than sqrt(limit2) is skipped (limit2 < 0: nothing is skipped).
+// With cells of half a support this skips a third of the candidates, a quarter with cells of one support.
+template <int D, class Real>
+struct Reachable {
+  Vec<Real, D> at;
+  Real limit2;
+
+  // The squared search radius with a margin far above the rounding of the pair distances, so that a
+  // skipped cell never holds a particle that the distance test would have accepted.
+  PSPH_HD static Real limit_for(Real radius2) { return radius2 * (Real(1) + Real(1) / Real(1024)); }
+  PSPH_HD static Reachable all() { return Reachable{Vec<Real, D>{}, Real(-1)}; }
+  PSPH_HD bool beyond(Real gap2) const { return limit2 >= Real(0) && gap2 > limit2; }
+};
+
+// Calls row(row_key, cx, shift, lo, hi) for each existing x-row of cells adjacent to the own cell (periodic
+// wrap applied in y and z) that the particle can reach: row_key is the key of the row's cell x = 0, cx the
+// own cell's x, shift holds the row's y (and z) shift, and lo..hi (within -reach..reach) the x-offsets of
+// the row's reachable cells. Scalar cell coordinates (no small arrays indexed in loops) keep everything in
 // registers on the GPU.
 template <int D, class Real, class Row>
-PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key, Row&& row) {
+PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key, const Reachable<D, Real>& reach,
+                                   Row&& row) {
   const int nx = g.ncell[0], ny = g.ncell[1], nz = D == 3 ? g.ncell[D - 1] : 1;
   const int cx = static_cast<int>(own_key % static_cast<uint32_t>(nx));
   const int cy = static_cast<int>((own_key / static_cast<uint32_t>(nx)) % static_cast<uint32_t>(ny));
@@ -27,67 +69,89 @@ PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key,
       if (!pz) continue;
       z += z < 0 ? nz : -nz;
     }
+    const Real gz = D == 3 ? cell_gap(dz, reach.at[D - 1], g.cell_size_r[D - 1]) : Real(0);
+    if (reach.beyond(gz * gz)) continue;
     for (int dy = -R; dy <= R; ++dy) {
       int y = cy + dy;
       if (y < 0 || y >= ny) {
         if (!py) continue;
         y += y < 0 ? ny : -ny;
       }
+      const Real gy = cell_gap(dy, reach.at[1], g.cell_size_r[1]);
+      const Real across2 = gz * gz + gy * gy;
+      if (reach.beyond(across2)) continue;
+      int lo = -R, hi = R;
+      for (Real gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]); lo < 0 && reach.beyond(across2 + gx * gx);
+           gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]))
+        ++lo;
+      for (Real gx = cell_gap(hi, reach.at[0], g.cell_size_r[0]); hi > 0 && reach.beyond(across2 + gx * gx);
+           gx = cell_gap(hi, reach.at[0], g.cell_size_r[0]))
+        --hi;
       Vec<Real, D> shift;
       shift[0] = Real(0);
-      shift[1] = -static_cast<Real>(dy) * g.cell_size_r[1];
-      if constexpr (D == 3) shift[D - 1] = -static_cast<Real>(dz) * g.cell_size_r[D - 1];
+      shift[1] = cell_shift(g, 1, dy, y - (cy + dy));
+      if constexpr (D == 3) shift[D - 1] = cell_shift(g, D - 1, dz, z - (cz + dz));
       row(static_cast<uint32_t>(nx) * (static_cast<uint32_t>(y) + static_cast<uint32_t>(ny) * static_cast<uint32_t>(z)),
-          cx, shift);
+          cx, shift, lo, hi);
     }
   }
 }
 
-// Calls visit(cell, shift) for the own cell and each existing adjacent cell (periodic wrap applied).
+// Calls visit(cell, shift) for the own cell and each existing adjacent cell it can reach (periodic wrap
+// applied).
 template <int D, class Real, class Visit>
-PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key, Visit&& visit) {
-  const int nx = g.ncell[0], R = g.reach;
+PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key, const Reachable<D, Real>& reach,
+                                    Visit&& visit) {
+  const int nx = g.ncell[0];
   const bool px = g.periodic(0);
-  for_each_adjacent_row(g, own_key, [&](uint32_t row, int cx, Vec<Real, D> shift) {
-    for (int dx = -R; dx <= R; ++dx) {
+  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi) {
+    for (int dx = lo; dx <= hi; ++dx) {
       int x = cx + dx;
       if (x < 0 || x >= nx) {
         if (!px) continue;
         x += x < 0 ? nx : -nx;
       }
-      shift[0] = -static_cast<Real>(dx) * g.cell_size_r[0];
+      shift[0] = cell_shift(g, 0, dx, x - (cx + dx));
       visit(row + static_cast<uint32_t>(x), shift);
     }
   });
 }
 
-// The x-cells within reach of cell cx, as runs of consecutive cells in increasing offset: wrapped from
-// the far end, in range, wrapped from the start (the first and last only in a periodic x). run(xa, xb,
-// dxa): cells xa..xb, dxa being the offset of xa from cx before wrapping.
+// The x-cells cx + lo .. cx + hi as runs of consecutive cells in increasing offset: wrapped from the far
+// end, in range, wrapped from the start (the first and last only in a periodic x). run(xa, xb, dxa): cells
+// xa..xb, dxa being the offset of xa from cx before wrapping.
 template <int D, class Real, class Run>
-PSPH_HD void for_each_x_run(const CellGrid<D, Real>& g, int cx, Run&& run) {
-  const int nx = g.ncell[0], R = g.reach;
+PSPH_HD void for_each_x_run(const CellGrid<D, Real>& g, int cx, int lo, int hi, Run&& run) {
+  const int nx = g.ncell[0];
   const bool px = g.periodic(0);
-  if (px && cx - R < 0) run(cx - R + nx, nx - 1, -R);
-  const int xa = cx - R < 0 ? 0 : cx - R;
-  run(xa, cx + R >= nx ? nx - 1 : cx + R, xa - cx);
-  if (px && cx + R >= nx) run(0, cx + R - nx, nx - cx);
+  if (px && cx + lo < 0) run(cx + lo + nx, nx - 1, lo);
+  const int xa = cx + lo < 0 ? 0 : cx + lo;
+  run(xa, cx + hi >= nx ? nx - 1 : cx + hi, xa - cx);
+  if (px && cx + hi >= nx) run(0, cx + hi - nx, nx - cx);
 }
 
-// Cell-relative storage, swept by rows: the adjacent cells of one x-row are consecutive keys, so their
-// particles are one index range, walked in one loop that steps the x-shift at each cell boundary. The
-// particles, their order and their shifts are those of for_each_adjacent_cell (same sums, bit for bit);
-// what it saves is the per-cell loop set-up, which at a few particles per cell is much of a sweep's cost.
+// Swept by rows: the adjacent cells of one x-row are consecutive keys, so their particles are one index
+// range (cell_begin holds prefix sums, so empty cells do not break it). With cell-relative storage the
+// loop steps the x-shift at each cell boundary; relative to the domain origin the shift of a run is only
+// its periodic image. The particles, their order and their shifts are those of for_each_adjacent_cell
+// (same sums, bit for bit); what it saves is the per-cell loop set-up, which at a few particles per cell
+// is much of a sweep's cost.
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
-                                       int blocks, Visit&& visit) {
+                                       const Reachable<D, Real>& reach, int blocks, Visit&& visit) {
   const uint32_t T = g.total_cells;
-  for_each_adjacent_row(g, own_key, [&](uint32_t row, int cx, Vec<Real, D> shift) {
-    for_each_x_run(g, cx, [&](int xa, int xb, int dxa) {
+  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi) {
+    for_each_x_run(g, cx, lo, hi, [&](int xa, int xb, int dxa) {
       for (int block = 0; block < blocks; ++block) {
         const uint32_t k0 = row + static_cast<uint32_t>(xa) + static_cast<uint32_t>(block) * T;
         const uint32_t end = read_only(cell_begin + k0 + static_cast<uint32_t>(xb - xa) + 1);
-        uint32_t j = read_only(cell_begin + k0), bound = read_only(cell_begin + k0 + 1);
+        uint32_t j = read_only(cell_begin + k0);
+        if (!cell_relative_storage(g)) {
+          shift[0] = cell_shift(g, 0, dxa, xa - cx - dxa);
+          for (; j < end; ++j) visit(j, shift);
+          continue;
+        }
+        uint32_t bound = read_only(cell_begin + k0 + 1);
         int dx = dxa;
         shift[0] = -static_cast<Real>(dx) * g.cell_size_r[0];
         for (; j < end; ++j) {
@@ -106,76 +170,37 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
 // Which particles of each adjacent cell a sweep visits (CellGrid::sort_key puts fluid keys before walls).
 enum class Candidates { fluid_only = 1, fluid_and_walls = 2 };
 
-// Every candidate j (the particle itself included) with its shift: the fluid and, unless only fluid is
-// asked for, the wall particles of each adjacent cell (two key ranges per cell, CellGrid::sort_key).
-// cell_begin holds the first index of every sort key and, last, n: key k is [cell_begin[k], cell_begin[k + 1]).
+// Every candidate j (the particle itself included) with its shift, in the cells that a particle at rel
+// (its ParticleView::xr) can reach within sqrt(radius2) (radius2 < 0: all adjacent cells): the fluid
+// and, unless only fluid is asked for, the wall particles of each adjacent cell (two key ranges per
+// cell, CellGrid::sort_key). cell_begin holds the first index of every sort key and, last, n: key k is
+// [cell_begin[k], cell_begin[k + 1]).
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_sort_key,
-                                Visit&& visit, Candidates which = Candidates::fluid_and_walls) {
+                                const Vec<Real, D>& rel, Real radius2, Visit&& visit,
+                                Candidates which = Candidates::fluid_and_walls) {
   const int blocks = static_cast<int>(which);
   const uint32_t own_key = g.cell_of_sort_key(own_sort_key);
-  const uint32_t T = g.total_cells;
-  // GPU code is built for cell-relative storage only (the CUDA backend always uses it), which keeps the
-  // row sweep's small arrays out of its kernels.
-#if !PSPH_DEVICE_CODE
-  if (g.cell_relative)
-#endif
-  {
-    if (g.row_sweep)
-      for_each_in_adjacent_rows(g, cell_begin, own_key, blocks, visit);
-    else
-      for_each_adjacent_cell(g, own_key, [&](uint32_t k, const Vec<Real, D>& shift) {
-        for (int block = 0; block < blocks; ++block, k += T) {
-          const uint32_t end = read_only(cell_begin + k + 1);
-          for (uint32_t j = read_only(cell_begin + k); j < end; ++j) visit(j, shift);
-        }
-      });
-    return;
-  }
-#if !PSPH_DEVICE_CODE
-  // Positions relative to the domain origin: a shift is only a periodic image, and the cells of one
-  // x-row are consecutive keys whose particles form one index range (cell_begin holds a counting
-  // sort's prefix sums, so empty cells do not break the range).
-  int c[D];
-  g.cell_of_key(own_key, c);
-  const int R = g.reach;
-  Vec<Real, D> shift;
-  int n[D];
-  const int zlo = D == 3 ? -R : 0, zhi = D == 3 ? R : 0;
-  for (int dz = zlo; dz <= zhi; ++dz) {
-    for (int dy = -R; dy <= R; ++dy) {
-      const int off[3] = {0, dy, dz};
-      bool valid = true;
-      for (int d = 1; d < D; ++d) {
-        int v = c[d] + off[d];
-        shift[d] = Real(0);
-        if (v < 0 || v >= g.ncell[d]) {
-          if (!g.periodic(d)) {
-            valid = false;
-            break;
-          }
-          shift[d] = v < 0 ? static_cast<Real>(g.length[d]) : -static_cast<Real>(g.length[d]);
-          v = v < 0 ? v + g.ncell[d] : v - g.ncell[d];
-        }
-        n[d] = v;
-      }
-      if (!valid) continue;
-      // the x-range, split where it wraps: a wrapped run sees the periodic image one length away
-      for_each_x_run(g, c[0], [&](int xa, int xb, int dxa) {
-        const int wrap = xa - c[0] - dxa;  // +nx, 0 or -nx
-        shift[0] = wrap > 0 ? static_cast<Real>(g.length[0]) : wrap < 0 ? -static_cast<Real>(g.length[0]) : Real(0);
-        n[0] = xa;
-        const uint32_t k0 = g.key_of(n);
-        n[0] = xb;
-        const uint32_t k1 = g.key_of(n);
-        for (int block = 0; block < blocks; ++block) {
-          const uint32_t j1 = cell_begin[k1 + 1 + static_cast<uint32_t>(block) * T];
-          for (uint32_t j = cell_begin[k0 + static_cast<uint32_t>(block) * T]; j < j1; ++j) visit(j, shift);
-        }
-      });
+  Reachable<D, Real> reach{rel, radius2 < Real(0) || !g.cull ? Real(-1) : Reachable<D, Real>::limit_for(radius2)};
+  if (!cell_relative_storage(g)) {  // the offset from the own cell's corner
+    uint32_t k = own_key;
+    for (int d = 0; d < D; ++d) {
+      const uint32_t c = k % static_cast<uint32_t>(g.ncell[d]);
+      k /= static_cast<uint32_t>(g.ncell[d]);
+      reach.at[d] = rel[d] - static_cast<Real>(c) * g.cell_size_r[d];
     }
   }
-#endif
+  if (g.row_sweep || !cell_relative_storage(g)) {
+    for_each_in_adjacent_rows(g, cell_begin, own_key, reach, blocks, visit);
+    return;
+  }
+  const uint32_t T = g.total_cells;
+  for_each_adjacent_cell(g, own_key, reach, [&](uint32_t k, const Vec<Real, D>& shift) {
+    for (int block = 0; block < blocks; ++block, k += T) {
+      const uint32_t end = read_only(cell_begin + k + 1);
+      for (uint32_t j = read_only(cell_begin + k); j < end; ++j) visit(j, shift);
+    }
+  });
 }
 
 // Every j != self with |r_ij|^2 < support2, as visit(j, r_ij, r2, rho_j): the neighbour's position
@@ -187,7 +212,7 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
                                        Visit&& visit, Candidates which = Candidates::fluid_and_walls) {
   using V = Vec<Real, D>;
   for_each_neighbour(
-      g, cell_begin, own_key,
+      g, cell_begin, own_key, ri, support2,
       [&](uint32_t j, const V& shift) {
         if (j == self) return;
         const Lanes4<Real> xj = read_only(xr + j);

@@ -50,10 +50,11 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
 
 // reach 1: cells one support wide; reach 2: half a support (fewer candidates per particle, more cells).
 template <int D, class Real>
-CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_relative = true, bool row_sweep = true) {
+CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_relative = true, SweepOptions sweep = {}) {
   CellGrid<D, Real> g{};
   g.reach = reach;
-  g.row_sweep = row_sweep;
+  g.row_sweep = sweep.by_rows;
+  g.cull = sweep.cull;
   g.cell_relative = cell_relative;
   const double support = s.support() / reach;
   double total = 1;

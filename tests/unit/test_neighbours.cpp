@@ -31,7 +31,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     s.domain_max[d] = hi[d];
     s.periodic[d] = periodic[d];
   }
-  const auto grid = make_grid<D, double>(s, reach, cell_relative, row_sweep);
+  const auto grid = make_grid<D, double>(s, reach, cell_relative, SweepOptions{row_sweep, true});
   std::mt19937 rng(seed);
   std::vector<double> pos[D];
   std::vector<Lanes4<double>> xr(n);
@@ -110,7 +110,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   for (uint32_t i = 1; i < n; ++i) ASSERT_FALSE(Tag::is_wall(tag[i - 1]) && Tag::is_fluid(tag[i]));
 
   const double support2 = 4 * s.h * s.h;
-  size_t pairs = 0;
+  size_t pairs = 0, candidates_all = 0, candidates_reachable = 0;
   for (uint32_t i = 0; i < n; ++i) {
     std::set<uint32_t> brute;
     for (uint32_t j = 0; j < n; ++j) {
@@ -126,30 +126,39 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       }
       if (r2 < support2) brute.insert(j);
     }
-    for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
-      std::set<uint32_t> found;
-      for_each_neighbour(
-          grid, begin.data(), key[i],
-          [&](uint32_t j, const Vec<double, D>& shift) {
-            if (j == i) return;
-            double r2 = 0;
-            for (int d = 0; d < D; ++d) {
-              const double dx = xr[i].c[d] - xr[j].c[d] + shift[d];
-              r2 += dx * dx;
-            }
-            if (r2 < support2) {
-              EXPECT_TRUE(found.insert(j).second) << "neighbour " << j << " of " << i << " visited twice";
-            }
-          },
-          which);
-      std::set<uint32_t> expected;
-      for (uint32_t j : brute)
-        if (which == Candidates::fluid_and_walls || Tag::is_fluid(tag[j])) expected.insert(j);
-      EXPECT_EQ(found, expected) << "particle " << i << (which == Candidates::fluid_only ? ", fluid only" : "");
-    }
+    // every adjacent cell (radius2 < 0), and only those within the support of particle i
+    for (double radius2 : {-1.0, support2})
+      for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
+        std::set<uint32_t> found;
+        Vec<double, D> rel;
+        for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
+        for_each_neighbour(
+            grid, begin.data(), key[i], rel, radius2,
+            [&](uint32_t j, const Vec<double, D>& shift) {
+              (radius2 < 0 ? candidates_all : candidates_reachable) += 1;
+              if (j == i) return;
+              double r2 = 0;
+              for (int d = 0; d < D; ++d) {
+                const double dx = xr[i].c[d] - xr[j].c[d] + shift[d];
+                r2 += dx * dx;
+              }
+              if (r2 < support2) {
+                EXPECT_TRUE(found.insert(j).second) << "neighbour " << j << " of " << i << " visited twice";
+              }
+            },
+            which);
+        std::set<uint32_t> expected;
+        for (uint32_t j : brute)
+          if (which == Candidates::fluid_and_walls || Tag::is_fluid(tag[j])) expected.insert(j);
+        EXPECT_EQ(found, expected) << "particle " << i << (which == Candidates::fluid_only ? ", fluid only" : "")
+                                   << (radius2 < 0 ? ", all adjacent cells" : ", reachable cells");
+      }
     pairs += brute.size();
   }
   EXPECT_GT(pairs, n) << "the test should exercise many pairs";
+  // The candidates in cells beyond reach are skipped: in 3D a quarter (reach 1) to a third (reach 2) of
+  // them, in 2D a tenth (the corner cells only).
+  EXPECT_LT(static_cast<double>(candidates_reachable), (D == 3 ? 0.85 : 0.95) * static_cast<double>(candidates_all));
 }
 
 // Every sweep: cells of one or half a support; positions relative to their cell (the GPU's storage), swept

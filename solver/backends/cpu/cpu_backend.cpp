@@ -10,25 +10,25 @@ constexpr int kReach = 2;
 
 // The CUDA backend's storage and precision (float, cell-relative positions, cells of one support) on
 // the CPU: the GPU code path, run where CI can test it.
-std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach, bool row_sweep) {
+std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach, SweepOptions sweep) {
   if (reach == 0) reach = 1;
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu-float (OpenMP, " + std::to_string(exec->threads()) + " threads, float, GPU storage)";
   if (setup.dim == 2)
-    return std::make_unique<StepperBackend<2, float, OmpExec>>(std::move(exec), setup, desc, reach, true, row_sweep);
+    return std::make_unique<StepperBackend<2, float, OmpExec>>(std::move(exec), setup, desc, reach, true, sweep);
   if (setup.dim == 3)
-    return std::make_unique<StepperBackend<3, float, OmpExec>>(std::move(exec), setup, desc, reach, true, row_sweep);
+    return std::make_unique<StepperBackend<3, float, OmpExec>>(std::move(exec), setup, desc, reach, true, sweep);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 
-std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach) {
+std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads, int reach, SweepOptions sweep) {
   if (reach == 0) reach = kReach;
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu (OpenMP, " + std::to_string(exec->threads()) + " threads, double)";
   if (setup.dim == 2)
-    return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc, reach, false);
+    return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc, reach, false, sweep);
   if (setup.dim == 3)
-    return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc, reach, false);
+    return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc, reach, false, sweep);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 

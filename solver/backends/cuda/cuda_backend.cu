@@ -19,7 +19,7 @@ bool cuda_device_available(std::string* why) {
   return true;
 }
 
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, bool row_sweep) {
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, SweepOptions sweep) {
   if (reach == 0) reach = 1;
   auto exec = std::make_unique<CudaExec>(gpu);
   cudaDeviceProp prop{};
@@ -27,9 +27,9 @@ std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, i
   const std::string desc = std::string("cuda (") + prop.name + ", float)";
   using R = float;
   if (setup.dim == 2)
-    return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, reach, true, row_sweep);
+    return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, reach, true, sweep);
   if (setup.dim == 3)
-    return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc, reach, true, row_sweep);
+    return std::make_unique<StepperBackend<3, R, CudaExec>>(std::move(exec), setup, desc, reach, true, sweep);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 

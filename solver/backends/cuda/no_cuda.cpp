@@ -8,7 +8,7 @@ bool cuda_device_available(std::string* why) {
   if (why) *why = "this porosph was built without the CUDA backend (nvcc not found or POROSPH_ENABLE_CUDA=OFF)";
   return false;
 }
-std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup&, int, int, bool) {
+std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup&, int, int, SweepOptions) {
   throw BackendUnavailable("this porosph was built without the CUDA backend");
 }
 

@@ -1,0 +1,12 @@
+#pragma once
+// How a backend sweeps its cells (neighbour_loop.hpp): switches for benchmarks, the same pairs and the
+// same sums either way.
+
+namespace porosph {
+
+struct SweepOptions {
+  bool by_rows = true;  // cell-relative storage: each x-row of adjacent cells as one index range
+  bool cull = true;     // skip the adjacent cells that lie wholly beyond a particle's search radius
+};
+
+}  // namespace porosph
