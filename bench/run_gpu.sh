@@ -87,23 +87,15 @@ part_restart() {
 part_bench() {
   log roofline
   "$roofline" | tee -a "$out/summary.txt"
-  # cells of one support (reach 1) and of half a support (reach 2) at each spacing
-  for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
-    for r in ${BENCH_REACHES:-1 2}; do
-      log "dambreak3d dp=$dp --reach $r"
-      "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp --reach $r 2>&1 |
-        tee -a "$out/summary.txt"
-    done
-  done
-  for r in ${BENCH_REACHES:-1 2}; do
-    log "dambreak3d dp=0.0035 --reach $r --cell-by-cell (the sweep before rows)"
-    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
-      --cell-by-cell 2>&1 | tee -a "$out/summary.txt"
-  done
+  # the sweep variants and the 2D cases first, the spacings last (the finest takes longest to set up)
   for r in ${BENCH_REACHES:-1 2}; do
     log "dambreak3d dp=0.0035 --reach $r --no-cull (every adjacent cell, also those beyond reach)"
     "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
       --no-cull 2>&1 | tee -a "$out/summary.txt"
+    [ "${CELL_BY_CELL:-1}" = 1 ] || continue
+    log "dambreak3d dp=0.0035 --reach $r --cell-by-cell (the sweep before rows)"
+    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
+      --cell-by-cell 2>&1 | tee -a "$out/summary.txt"
   done
   for r in 1 2; do
     log "porous_channel2d --reach $r"
@@ -112,6 +104,14 @@ part_bench() {
   done
   log dambreak2d
   "$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+  # cells of one support (reach 1) and of half a support (reach 2) at each spacing
+  for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
+    for r in ${BENCH_REACHES:-1 2}; do
+      log "dambreak3d dp=$dp --reach $r"
+      "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp --reach $r 2>&1 |
+        tee -a "$out/summary.txt"
+    done
+  done
 }
 
 # The same 3D and 2D benchmarks with another build's porosph-bench (BASELINE=DIR, e.g. the previous
