@@ -137,7 +137,7 @@ part_profile() {
   [ -n "$ncu" ] || { echo "profile: no ncu on this machine" | tee -a "$out/summary.txt"; return; }
   for r in ${PROFILE_REACH:-1 2}; do
     log "ncu dambreak3d dp=0.0035 --reach $r"
-    "$ncu" --kernel-name regex:'FluidPass|WallPassFunctor' --launch-skip 4 --launch-count 2 --csv \
+    "$ncu" --kernel-name-base demangled --kernel-name regex:'FluidPass|WallPassFunctor' --launch-skip 4 --launch-count 2 --csv \
       --metrics gpu__time_duration.sum,sm__sass_thread_inst_executed_op_ffma_pred_on.sum,sm__sass_thread_inst_executed_op_fadd_pred_on.sum,sm__sass_thread_inst_executed_op_fmul_pred_on.sum,sm__sass_thread_inst_executed_op_mufu_pred_on.sum,dram__bytes.sum,lts__t_bytes.sum,l1tex__t_bytes.sum,sm__throughput.avg.pct_of_peak_sustained_elapsed,l1tex__throughput.avg.pct_of_peak_sustained_elapsed,sm__warps_active.avg.pct_of_peak_sustained_active,sm__inst_executed_pipe_lsu.avg.pct_of_peak_sustained_active \
       "$bench" bench/dambreak3d --device cuda --steps 3 --warmup 2 --set particles.dp=0.0035 --reach $r \
       >"$out/ncu_reach$r.csv" 2>&1
@@ -179,7 +179,8 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   if [ "$limit" -gt 0 ]; then
     export -f log "part_$part"
     export out tests_bin mp_tests_bin bench roofline porosph root BASELINE
-    timeout "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
+    # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed
+    timeout -k 5 "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
   else
     "part_$part"
   fi

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "CPU threads (0: all)");
   app.add_option("--steps", steps, "timed steps");
   app.add_option("--warmup", warmup, "untimed steps first");
-  app.add_option("--reach", reach, "neighbour cells per support, 1 or 2 (0: the backend's default)");
+  app.add_option("--reach", reach, "neighbour cells per support, 1, 2 or 3 (0: the backend's default)");
   app.add_flag("--cell-by-cell", cell_by_cell,
                "cuda, cpu-float: sweep the adjacent cells one by one instead of by rows (the same sums)");
   app.add_flag("--no-cull", no_cull,

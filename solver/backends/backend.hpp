@@ -40,7 +40,7 @@ struct BackendOptions {
   std::string device = "cpu";  // cpu | cuda | cpu-float (the GPU's storage and precision on the CPU, for tests)
   int threads = 0;             // CPU threads, 0: OpenMP default
   int gpu = 0;                 // CUDA device index
-  int reach = 0;               // neighbour cells per support (1 or 2); 0: the backend's default
+  int reach = 0;               // neighbour cells per support (1, 2 or 3); 0: the backend's default
   bool cell_by_cell = false;   // cell-relative storage (cuda, cpu-float): sweep adjacent cells one by one,
                                // not by rows (the same sums; for benchmarks)
   bool no_cull = false;        // sweep every adjacent cell, also those beyond a particle's reach (the same

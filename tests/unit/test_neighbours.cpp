@@ -165,7 +165,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
 // by rows or cell by cell, or relative to the domain origin (the CPU's), swept by rows.
 template <int D>
 void check_all_sweeps(const bool periodic[3], uint32_t n, unsigned seed) {
-  for (int reach : {1, 2}) {
+  for (int reach : {1, 2, 3}) {
     check_against_brute_force<D>(periodic, n, seed, reach, true, true);
     check_against_brute_force<D>(periodic, n, seed, reach, true, false);
     check_against_brute_force<D>(periodic, n, seed, reach, false, true);
