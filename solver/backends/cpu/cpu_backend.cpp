@@ -8,10 +8,10 @@ namespace porosph {
 // to the domain origin (double): rows of cells are swept as one index range.
 constexpr int kReach = 2;
 
-// The CUDA backend's storage and precision (float, cell-relative positions, cells of one support) on
-// the CPU: the GPU code path, run where CI can test it.
+// The CUDA backend's storage, precision and cells (float, cell-relative positions, cells of half a
+// support) on the CPU: the GPU code path, run where CI can test it.
 std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int threads, int reach, SweepOptions sweep) {
-  if (reach == 0) reach = 1;
+  if (reach == 0) reach = kReach;
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu-float (OpenMP, " + std::to_string(exec->threads()) + " threads, float, GPU storage)";
   if (setup.dim == 2)

@@ -5,6 +5,14 @@
 
 namespace porosph {
 
+// The single-phase 3D Verlet sweep held to 56 registers (36 resident warps per SM instead of 32 at 64
+// registers, 40 bytes of spills): 13 % faster on an H100; 48 registers (188 bytes of spills) gained less
+// (bench/RESULTS.md, 2026-12-15).
+template <>
+struct MinBlocksPerSm<FusedPass<3, float, false>> {
+  static constexpr int value = 9;
+};
+
 bool cuda_backend_compiled() { return true; }
 
 bool cuda_device_available(std::string* why) {
@@ -19,8 +27,12 @@ bool cuda_device_available(std::string* why) {
   return true;
 }
 
+// Cells of half a support: 33 % faster than cells of one support on the 3D dam break from 1 M to 16 M
+// particles and 5 % on the 2D porous channel (H100, bench/RESULTS.md), for 7 bytes per particle more.
+constexpr int kCudaReach = 2;
+
 std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, SweepOptions sweep) {
-  if (reach == 0) reach = 1;
+  if (reach == 0) reach = kCudaReach;
   auto exec = std::make_unique<CudaExec>(gpu);
   cudaDeviceProp prop{};
   cuda_check(cudaGetDeviceProperties(&prop, gpu), "cudaGetDeviceProperties");

@@ -48,8 +48,18 @@ class DeviceBuffer {
   size_t n_ = 0;
 };
 
+constexpr int kThreadsPerBlock = 128;
+
+// Blocks per SM that the compiler must leave registers for when it builds F's kernel (1: no constraint).
+// A functor that measured faster with fewer registers and more resident warps says so by specialising
+// this (cuda_backend.cu).
 template <class F>
-__global__ void for_each_kernel(uint32_t n, F f) {
+struct MinBlocksPerSm {
+  static constexpr int value = 1;
+};
+
+template <class F, int MinBlocks>
+__global__ void __launch_bounds__(kThreadsPerBlock, MinBlocks) for_each_kernel(uint32_t n, F f) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) f(i);
 }
@@ -135,7 +145,7 @@ class CudaExec {
   template <class F>
   void for_each(uint32_t n, const F& f) {
     if (!n) return;
-    for_each_kernel<<<blocks(n), kThreads, 0, stream_>>>(n, f);
+    for_each_kernel<F, MinBlocksPerSm<F>::value><<<blocks(n), kThreads, 0, stream_>>>(n, f);
     check_launch("for_each");
   }
 
@@ -198,7 +208,7 @@ class CudaExec {
   }
 
  private:
-  static constexpr int kThreads = 128;
+  static constexpr int kThreads = kThreadsPerBlock;
   static unsigned blocks(size_t n) { return static_cast<unsigned>((n + kThreads - 1) / kThreads); }
   static void check_launch(const char* what) { cuda_check(cudaGetLastError(), what); }
 
