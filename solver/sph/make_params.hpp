@@ -48,7 +48,7 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
   return p;
 }
 
-// reach 1: cells one support wide; reach 2: half a support (fewer candidates per particle, more cells).
+// reach r: cells 1/r of a support wide, (2r + 1)^D of them around a particle (more cells, fewer candidates).
 template <int D, class Real>
 CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_relative = true, SweepOptions sweep = {}) {
   CellGrid<D, Real> g{};
@@ -66,9 +66,10 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
     if (s.periodic[d]) {
       const int n = static_cast<int>(std::floor(L / support * (1 + 1e-12)));
       if (n < 2 * reach + 1)
-        throw std::invalid_argument(
-            "periodic direction " + std::string(1, "xyz"[d]) + " is " + std::to_string(L) +
-            " long but must span at least 3 kernel supports (3 x 2h = " + std::to_string(3 * s.support()) + ")");
+        throw std::invalid_argument("periodic direction " + std::string(1, "xyz"[d]) + " is " + std::to_string(L) +
+                                    " long but must span at least " + std::to_string(2 * reach + 1) +
+                                    " neighbour cells of 2h / " + std::to_string(reach) + " (" +
+                                    std::to_string((2 * reach + 1) * support) + ")");
       g.ncell[d] = n;
       g.cell_size[d] = L / n;
       g.periodic_mask |= 1u << d;

@@ -199,8 +199,18 @@ TEST(Neighbours, PeriodicLengthBelowThreeSupportsIsRefused) {
   PhysicsSetup s;
   s.dim = 2;
   s.h = 1.0;
-  s.domain_max[0] = 5.9;  // < 3 x 2h
+  s.domain_max[0] = 5.9;  // < 3 cells of 2h at reach 1
   s.domain_max[1] = 10;
   s.periodic[0] = true;
   EXPECT_THROW((make_grid<2, double>(s)), std::invalid_argument);
+  // cells of half a support: five of them (2.5 supports) are enough
+  s.domain_max[0] = 5.1;
+  EXPECT_NO_THROW((make_grid<2, double>(s, 2)));
+  s.domain_max[0] = 4.9;
+  try {
+    make_grid<2, double>(s, 2);
+    ADD_FAILURE() << "a periodic length of 4.9 < 5 cells of h was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("5 neighbour cells"), std::string::npos) << e.what();
+  }
 }
