@@ -25,8 +25,8 @@ PSPH_HD bool cell_relative_storage(const CellGrid<D, Real>& g) {
 }
 
 // What r_ij gains from a cell k cells away along d whose index the periodic wrap changed by `wrapped`
-// (+n for a cell below the start, -n past the end, 0 inside): the whole-cell shift for cell-relative positions, only
-// the periodic image for positions relative to the domain origin.
+// (+n for a cell below the start, -n past the end, 0 inside): the whole-cell shift for cell-relative
+// positions, only the periodic image for positions relative to the domain origin.
 template <int D, class Real>
 PSPH_HD Real cell_shift(const CellGrid<D, Real>& g, int d, int k, int wrapped) {
   if (cell_relative_storage(g)) return -static_cast<Real>(k) * g.cell_size_r[d];
@@ -35,7 +35,7 @@ PSPH_HD Real cell_shift(const CellGrid<D, Real>& g, int d, int k, int wrapped) {
 
 // The part of the adjacent cells a particle can reach: at is its offset from its own cell's corner, and a
 // cell whose nearest point lies farther than sqrt(limit2) is skipped (limit2 < 0: nothing is skipped).
-// With cells of half a support this skips a third of the candidates, a quarter with cells of one support.
+// In 3D this skips a third of the candidates with cells of half a support, a quarter with cells of one.
 template <int D, class Real>
 struct Reachable {
   Vec<Real, D> at;
@@ -44,7 +44,6 @@ struct Reachable {
   // The squared search radius with a margin far above the rounding of the pair distances, so that a
   // skipped cell never holds a particle that the distance test would have accepted.
   PSPH_HD static Real limit_for(Real radius2) { return radius2 * (Real(1) + Real(1) / Real(1024)); }
-  PSPH_HD static Reachable all() { return Reachable{Vec<Real, D>{}, Real(-1)}; }
   PSPH_HD bool beyond(Real gap2) const { return limit2 >= Real(0) && gap2 > limit2; }
 };
 
