@@ -79,6 +79,7 @@ PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key,
       const Real gy = cell_gap(dy, reach.at[1], g.cell_size_r[1]);
       const Real across2 = gz * gz + gy * gy;
       if (reach.beyond(across2)) continue;
+      // (two plain loops: the same test as a lambda costs the 3D GPU sweep 12 more bytes of spills)
       int lo = -R, hi = R;
       for (Real gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]); lo < 0 && reach.beyond(across2 + gx * gx);
            gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]))
@@ -152,11 +153,11 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
         }
         uint32_t bound = read_only(cell_begin + k0 + 1);
         int dx = dxa;
-        shift[0] = -static_cast<Real>(dx) * g.cell_size_r[0];
+        shift[0] = cell_shift(g, 0, dx, 0);
         for (; j < end; ++j) {
           while (j >= bound) {  // into the next non-empty cell of the segment
             ++dx;
-            shift[0] = -static_cast<Real>(dx) * g.cell_size_r[0];
+            shift[0] = cell_shift(g, 0, dx, 0);
             bound = read_only(cell_begin + k0 + static_cast<uint32_t>(dx - dxa) + 1);
           }
           visit(j, shift);
@@ -182,12 +183,9 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
   const uint32_t own_key = g.cell_of_sort_key(own_sort_key);
   Reachable<D, Real> reach{rel, radius2 < Real(0) || !g.cull ? Real(-1) : Reachable<D, Real>::limit_for(radius2)};
   if (!cell_relative_storage(g)) {  // the offset from the own cell's corner
-    uint32_t k = own_key;
-    for (int d = 0; d < D; ++d) {
-      const uint32_t c = k % static_cast<uint32_t>(g.ncell[d]);
-      k /= static_cast<uint32_t>(g.ncell[d]);
-      reach.at[d] = rel[d] - static_cast<Real>(c) * g.cell_size_r[d];
-    }
+    int c[D];
+    g.cell_of_key(own_key, c);
+    for (int d = 0; d < D; ++d) reach.at[d] = rel[d] - static_cast<Real>(c[d]) * g.cell_size_r[d];
   }
   if (g.row_sweep || !cell_relative_storage(g)) {
     for_each_in_adjacent_rows(g, cell_begin, own_key, reach, blocks, visit);

@@ -138,14 +138,14 @@ class CudaExec {
   template <class T>
   void fill(Buffer<T>& b, size_t n, T value) {
     if (!n) return;
-    fill_kernel<<<blocks(n), kThreads, 0, stream_>>>(b.data(), n, value);
+    fill_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(b.data(), n, value);
     check_launch("fill");
   }
 
   template <class F>
   void for_each(uint32_t n, const F& f) {
     if (!n) return;
-    for_each_kernel<F, MinBlocksPerSm<F>::value><<<blocks(n), kThreads, 0, stream_>>>(n, f);
+    for_each_kernel<F, MinBlocksPerSm<F>::value><<<blocks(n), kThreadsPerBlock, 0, stream_>>>(n, f);
     check_launch("for_each");
   }
 
@@ -173,7 +173,7 @@ class CudaExec {
   // binary search, Thrust's lower_bound), for k = 0 .. nkeys: nkeys + 1 entries, the last one n.
   void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_begin,
                   uint32_t* scratch_keys, uint32_t* scratch_values) {
-    iota_kernel<<<blocks(n), kThreads, 0, stream_>>>(perm, n);
+    iota_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(perm, n);
     check_launch("iota");
     int end_bit = 1;
     while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
@@ -203,13 +203,12 @@ class CudaExec {
   template <class T>
   void gather(T* dst, const T* src, const uint32_t* perm, uint32_t n) {
     if (!n) return;
-    gather_kernel<<<blocks(n), kThreads, 0, stream_>>>(dst, src, perm, n);
+    gather_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(dst, src, perm, n);
     check_launch("gather");
   }
 
  private:
-  static constexpr int kThreads = kThreadsPerBlock;
-  static unsigned blocks(size_t n) { return static_cast<unsigned>((n + kThreads - 1) / kThreads); }
+  static unsigned blocks(size_t n) { return static_cast<unsigned>((n + kThreadsPerBlock - 1) / kThreadsPerBlock); }
   static void check_launch(const char* what) { cuda_check(cudaGetLastError(), what); }
 
   cudaStream_t stream_ = nullptr;
