@@ -3,6 +3,8 @@
 // in a fixed order (deterministic), and a CUB radix sort by cell key.
 #include <cuda_runtime.h>
 
+#include "core/gpu_block.hpp"
+
 #include <thrust/binary_search.h>
 #include <thrust/device_ptr.h>
 #include <thrust/execution_policy.h>
@@ -48,7 +50,7 @@ class DeviceBuffer {
   size_t n_ = 0;
 };
 
-constexpr int kThreadsPerBlock = 128;
+constexpr int kThreadsPerBlock = kGpuBlockThreads;
 
 // Blocks per SM that the compiler must leave registers for when it builds F's kernel (1: no constraint).
 // A functor that measured faster with fewer registers and more resident warps says so by specialising
