@@ -6,6 +6,9 @@ option(POROSPH_BUILD_TESTS "Build the test suite" ON)
 option(POROSPH_BUILD_BENCH "Build the benchmarks" ON)
 option(POROSPH_ENABLE_GMSH "Build porosph-mesh when gmsh's C++ API is found" ON)
 set(POROSPH_CUDA_ARCHITECTURES "90" CACHE STRING "GPU architectures for the CUDA backend (90: H100/H200)")
+option(POROSPH_GPU_BATCHED_SWEEP
+       "CUDA fluid and wall sweeps batch each warp's accepted pairs (neighbours/batched_neighbour_loop.hpp; not yet timed)"
+       OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

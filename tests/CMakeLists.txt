@@ -25,6 +25,7 @@ add_executable(unit_tests
   unit/test_kernel.cpp
   unit/test_eos.cpp
   unit/test_neighbours.cpp
+  unit/test_batched_neighbours_warp.cpp
   unit/test_case_reader.cpp
   unit/test_vtu.cpp
   unit/test_operators.cpp
@@ -55,6 +56,16 @@ add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendA
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 900)
 add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*)
 set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
+
+# The GPU's own pieces against brute force (needs a GPU to run; built wherever nvcc is).
+if(POROSPH_HAVE_CUDA)
+  add_executable(gpu_unit_tests unit/test_batched_neighbours.cu)
+  set_target_properties(gpu_unit_tests PROPERTIES CUDA_STANDARD 20 CUDA_STANDARD_REQUIRED ON)
+  target_compile_options(gpu_unit_tests PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
+  target_link_libraries(gpu_unit_tests PRIVATE porosph_test_support porosph_warnings)
+  add_test(NAME gpu_unit COMMAND gpu_unit_tests)
+  set_tests_properties(gpu_unit PROPERTIES LABELS gpu TIMEOUT 600)
+endif()
 
 # Multiphase (pairwise forces, shifting, adaptive h, density ratios): its own executable, labels
 # validation (cpu, cpufloat) and gpu (cuda).

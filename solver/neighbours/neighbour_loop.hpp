@@ -47,6 +47,34 @@ struct Reachable {
   PSPH_HD bool beyond(Real gap2) const { return limit2 >= Real(0) && gap2 > limit2; }
 };
 
+// The steps of a row walk as functions, for the batched GPU sweep (batched_neighbour_loop.hpp), which sets
+// up each range afresh. for_each_adjacent_row and for_each_x_run below do the same written out: calling
+// these changes the code of the GPU sweeps that use them, which were timed as they are.
+//
+// Wraps the cell coordinate c (own cell + offset) into 0..n-1 in a periodic direction; false when it lies
+// outside a bounded one.
+PSPH_HD bool wrap_cell(int& c, int n, bool periodic) {
+  if (c < 0 || c >= n) {
+    if (!periodic) return false;
+    c += c < 0 ? n : -n;
+  }
+  return true;
+}
+
+// Narrows the x-offsets lo..hi of a row of adjacent cells to those the particle can reach, across2 being
+// the squared y (and z) gap to the row. (Two plain loops: the same test as a lambda costs the 3D GPU
+// sweep 12 more bytes of spills.)
+template <int D, class Real>
+PSPH_HD void trim_reachable_x(const CellGrid<D, Real>& g, const Reachable<D, Real>& reach, Real across2, int& lo,
+                              int& hi) {
+  for (Real gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]); lo < 0 && reach.beyond(across2 + gx * gx);
+       gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]))
+    ++lo;
+  for (Real gx = cell_gap(hi, reach.at[0], g.cell_size_r[0]); hi > 0 && reach.beyond(across2 + gx * gx);
+       gx = cell_gap(hi, reach.at[0], g.cell_size_r[0]))
+    --hi;
+}
+
 // Calls row(row_key, cx, shift, lo, hi) for each existing x-row of cells adjacent to the own cell (periodic
 // wrap applied in y and z) that the particle can reach: row_key is the key of the row's cell x = 0, cx the
 // own cell's x, shift holds the row's y (and z) shift, and lo..hi (within -reach..reach) the x-offsets of
@@ -128,6 +156,27 @@ PSPH_HD void for_each_x_run(const CellGrid<D, Real>& g, int cx, int lo, int hi, 
   const int xa = cx + lo < 0 ? 0 : cx + lo;
   run(xa, cx + hi >= nx ? nx - 1 : cx + hi, xa - cx);
   if (px && cx + hi >= nx) run(0, cx + hi - nx, nx - cx);
+}
+
+// The x-cells cx + lo .. cx + hi as up to three runs of consecutive cells in increasing offset: run 0
+// wrapped from the far end, 1 in range, 2 wrapped from the start (0 and 2 only in a periodic x). Run r
+// is cells xa..xb, dxa being the offset of xa from cx before wrapping; false when it is empty.
+template <int D, class Real>
+PSPH_HD bool x_run(const CellGrid<D, Real>& g, int cx, int lo, int hi, int r, int& xa, int& xb, int& dxa) {
+  const int nx = g.ncell[0];
+  const bool px = g.periodic(0);
+  if (r == 0) {
+    xa = cx + lo + nx, xb = nx - 1, dxa = lo;
+    return px && cx + lo < 0;
+  }
+  if (r == 2) {
+    xa = 0, xb = cx + hi - nx, dxa = nx - cx;
+    return px && cx + hi >= nx;
+  }
+  xa = cx + lo < 0 ? 0 : cx + lo;
+  xb = cx + hi >= nx ? nx - 1 : cx + hi;
+  dxa = xa - cx;
+  return xa <= xb;
 }
 
 // Swept by rows: the adjacent cells of one x-row are consecutive keys, so their particles are one index

@@ -3,6 +3,7 @@
 //   ContinuityPass  drho/dt                        (symplectic integrator, first sweep)
 //   MomentumPass    dv/dt, XSPH and shifting       (symplectic integrator, second sweep)
 //   FusedPass       both in one sweep              (Verlet integrator)
+#include "neighbours/batched_neighbour_loop.hpp"
 #include "neighbours/neighbour_loop.hpp"
 #include "sph/pair_terms.hpp"
 
@@ -27,13 +28,18 @@ struct FluidPass {
     Real drho = Real(0);
     V acc = V::zero(), xs = V::zero();
     ShiftingSums<Real, D> sh;
-    for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i,
-                              [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
-                                const Neighbour<D, Real> nb = t.neighbour(j, rho_j);
-                                const PairKernel<D, Real> k = t.kernel(j, r2);
-                                if constexpr (do_cont) t.continuity(nb, rij, r2, k, drho);
-                                if constexpr (do_mom) t.momentum(nb, rij, r2, k, acc, xs, sh);
-                              });
+    const auto visit = [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
+      const Neighbour<D, Real> nb = t.neighbour(j, rho_j);
+      const PairKernel<D, Real> k = t.kernel(j, r2);
+      if constexpr (do_cont) t.continuity(nb, rij, r2, k, drho);
+      if constexpr (do_mom) t.momentum(nb, rij, r2, k, acc, xs, sh);
+    };
+#if PSPH_DEVICE_CODE && POROSPH_GPU_BATCHED_SWEEP
+    for_each_neighbour_within_batched<kGpuSweepBatch>(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit,
+                                                      Candidates::fluid_and_walls);
+#else
+    for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit);
+#endif
     if constexpr (do_cont && !do_mom) p.set_drho(i, drho);
     if constexpr (do_mom) {
       acc += s.gravity;

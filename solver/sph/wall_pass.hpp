@@ -2,6 +2,7 @@
 // Wall pass: every wall particle gathers its fluid neighbours and gets the Adami pressure (and, through
 // its EOS, a density) and the no-slip ghost velocity; every fluid particle gets its EOS pressure, which
 // the momentum sweep then reads instead of evaluating the EOS once per pair. Runs before that sweep.
+#include "neighbours/batched_neighbour_loop.hpp"
 #include "neighbours/neighbour_loop.hpp"
 #include "physics/wall_adami.hpp"
 #include "sph/pair_kernel.hpp"
@@ -35,16 +36,19 @@ struct WallPassFunctor {
     const V ri = p.rel(i);
     AdamiWallSums<Real, D> sums;
     const Real h_i = s.mp.variable_h ? p.hsml[i] : s.h;
+    const auto visit = [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
+      const uint32_t tj = read_only(p.tag + j);
+      const Real w = pair_kernel(s, s.mp.variable_h, h_i, p.hsml, j, r2).w.w(r2);
+      // j's velocity lanes one by one: its pressure lane is being written by j's own thread
+      sums.add(w, fluid_pressure(p, s, j, tj, rho_j), p.vel(j), rho_j, rij);
+    };
     // Only fluid neighbours count: the wall block of each cell is skipped whole.
-    for_each_neighbour_within(
-        p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i,
-        [&](uint32_t j, const V& rij, Real r2, Real rho_j) {
-          const uint32_t tj = read_only(p.tag + j);
-          const Real w = pair_kernel(s, s.mp.variable_h, h_i, p.hsml, j, r2).w.w(r2);
-          // j's velocity lanes one by one: its pressure lane is being written by j's own thread
-          sums.add(w, fluid_pressure(p, s, j, tj, rho_j), p.vel(j), rho_j, rij);
-        },
-        Candidates::fluid_only);
+#if PSPH_DEVICE_CODE && POROSPH_GPU_BATCHED_SWEEP
+    for_each_neighbour_within_batched<kGpuSweepBatch>(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit,
+                                                      Candidates::fluid_only);
+#else
+    for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit, Candidates::fluid_only);
+#endif
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;
     V v_ghost;
