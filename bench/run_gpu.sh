@@ -32,11 +32,14 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 \
     -DCMAKE_PREFIX_PATH="$root/.deps/root/usr" -DPOROSPH_GTEST_SOURCE="$root/.deps/googletest" >"$out/build.log" 2>&1 &&
     cmake --build "$build" -j "$(nproc)" --target porosph-bench gpu-roofline validation_tests multiphase_tests porosph \
-      >>"$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
+      gpu_unit_tests >>"$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
 fi
 case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
 
 part_tests() {
+  log gpu unit tests
+  "$(dirname "$tests_bin")/gpu_unit_tests" >"$out/gpu_unit.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/gpu_unit.log" | tee -a "$out/summary.txt"
   log gpu tests
   "$tests_bin" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/gpu_tests.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/gpu_tests.log" | tee -a "$out/summary.txt"
@@ -128,6 +131,39 @@ part_baseline() {
     --warmup 20 2>&1 | tee -a "$out/summary.txt"
 }
 
+# The batched fluid and wall sweeps (CMake option POROSPH_GPU_BATCHED_SWEEP) against this build, on the
+# same card in the same call: the GPU unit, validation and multiphase tests with the batched build, then
+# both builds' benchmarks. PREBUILT_BATCHED=DIR: its binaries built elsewhere (flat, as PREBUILT).
+part_batched() {
+  local bb=${PREBUILT_BATCHED:-}
+  if [ -z "$bb" ]; then
+    bb=${BATCHED_BUILD:-build-gpu-batched}
+    log "build (batched sweeps)"
+    cmake -S . -B "$bb" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPOROSPH_GPU_BATCHED_SWEEP=ON \
+      -DCMAKE_PREFIX_PATH="$root/.deps/root/usr" -DPOROSPH_GTEST_SOURCE="$root/.deps/googletest" >"$out/build-batched.log" 2>&1 &&
+      cmake --build "$bb" -j "$(nproc)" --target porosph-bench validation_tests multiphase_tests gpu_unit_tests \
+        >>"$out/build-batched.log" 2>&1 || { tail -40 "$out/build-batched.log"; return; }
+  fi
+  bin() { for f in "$bb/$1" "$bb/bench/$1" "$bb/tests/$1"; do [ -x "$f" ] && { echo "$f"; return; }; done; }
+  log "batched: gpu unit tests"
+  "$(bin gpu_unit_tests)" >"$out/batched_unit.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/batched_unit.log" | tee -a "$out/summary.txt"
+  log "batched: gpu tests"
+  "$(bin validation_tests)" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/batched_tests.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |FAILED \]|relative L2|difference" "$out/batched_tests.log" | tee -a "$out/summary.txt"
+  "$(bin multiphase_tests)" --gtest_filter='*/cuda' >"$out/batched_multiphase.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/batched_multiphase.log" | tee -a "$out/summary.txt"
+  for round in 1 2; do
+    for b in "$bench" "$(bin porosph-bench)"; do
+      log "round $round: $b dambreak3d dp=0.0035"
+      "$b" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 2>&1 |
+        tail -4 | tee -a "$out/summary.txt"
+      log "round $round: $b porous_channel2d"
+      "$b" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tail -4 | tee -a "$out/summary.txt"
+    done
+  done
+}
+
 # Nsight Compute counters of the fluid sweep and the wall pass (3D dam break, dp = 0.0035): executed
 # fp32 adds, multiplies and FMAs (flops = add + mul + 2 fma), bytes moved at DRAM, L2 and L1, and the
 # busiest unit's share of its peak, which is what the roof fraction in bench/RESULTS.md comes from.
@@ -178,7 +214,7 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
     export -f log "part_$part"
-    export out tests_bin mp_tests_bin bench roofline porosph root BASELINE
+    export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD
     # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed
     timeout -k 5 "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
   else
