@@ -25,7 +25,6 @@ add_executable(unit_tests
   unit/test_kernel.cpp
   unit/test_eos.cpp
   unit/test_neighbours.cpp
-  unit/test_batched_neighbours_warp.cpp
   unit/test_case_reader.cpp
   unit/test_vtu.cpp
   unit/test_operators.cpp
@@ -56,6 +55,15 @@ add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendA
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 900)
 add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*)
 set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
+
+# The GPU's batched neighbour loop on the host, its warps emulated: an executable of its own, since its
+# PoroSPH headers are compiled as device code (support/emulated_warp.hpp) and must not meet the host
+# definitions of other test files.
+add_executable(emulated_warp_tests unit/test_batched_neighbours_warp.cpp)
+target_link_libraries(emulated_warp_tests PRIVATE GTest::gtest_main porosph_warnings)
+target_include_directories(emulated_warp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
+add_test(NAME emulated_warp COMMAND emulated_warp_tests)
+set_tests_properties(emulated_warp PROPERTIES LABELS unit)
 
 # The GPU's own pieces against brute force (needs a GPU to run; built wherever nvcc is).
 if(POROSPH_HAVE_CUDA)
