@@ -81,9 +81,10 @@ __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid
   for (int q = 0; q < ranges; ++q) {
     const int block = q % blocks, run = (q / blocks) % runs, row_index = q / (blocks * runs);
     const int dy = row_index % side - R, dz = D == 3 ? row_index / side - R : 0;
-    const int cx = static_cast<int>(own_key % static_cast<uint32_t>(nx));
-    int y = static_cast<int>((own_key / static_cast<uint32_t>(nx)) % static_cast<uint32_t>(ny)) + dy;
-    int z = D == 3 ? static_cast<int>(own_key / (static_cast<uint32_t>(nx) * static_cast<uint32_t>(ny))) + dz : 0;
+    int own[D];
+    g.cell_of_key(own_key, own);
+    const int cx = own[0];
+    int y = own[1] + dy, z = D == 3 ? own[D - 1] + dz : 0;
     const float gz = D == 3 ? cell_gap(dz, reach.at[D - 1], g.cell_size_r[D - 1]) : 0.0f;
     const float gy = cell_gap(dy, reach.at[1], g.cell_size_r[1]);
     const float across2 = gz * gz + gy * gy;

@@ -48,8 +48,8 @@ struct Reachable {
 };
 
 // The steps of a row walk as functions, for the batched GPU sweep (batched_neighbour_loop.hpp), which sets
-// up each range afresh. for_each_adjacent_row and for_each_x_run below do the same written out: calling
-// these changes the code of the GPU sweeps that use them, which were timed as they are.
+// up each range afresh. for_each_adjacent_row keeps the wrap, and for_each_x_run the runs, written out:
+// calling wrap_cell or x_run there changes the code of the GPU sweeps that were timed.
 //
 // Wraps the cell coordinate c (own cell + offset) into 0..n-1 in a periodic direction; false when it lies
 // outside a bounded one.
@@ -107,14 +107,8 @@ PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key,
       const Real gy = cell_gap(dy, reach.at[1], g.cell_size_r[1]);
       const Real across2 = gz * gz + gy * gy;
       if (reach.beyond(across2)) continue;
-      // (two plain loops: the same test as a lambda costs the 3D GPU sweep 12 more bytes of spills)
       int lo = -R, hi = R;
-      for (Real gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]); lo < 0 && reach.beyond(across2 + gx * gx);
-           gx = cell_gap(lo, reach.at[0], g.cell_size_r[0]))
-        ++lo;
-      for (Real gx = cell_gap(hi, reach.at[0], g.cell_size_r[0]); hi > 0 && reach.beyond(across2 + gx * gx);
-           gx = cell_gap(hi, reach.at[0], g.cell_size_r[0]))
-        --hi;
+      trim_reachable_x(g, reach, across2, lo, hi);
       Vec<Real, D> shift;
       shift[0] = Real(0);
       shift[1] = cell_shift(g, 1, dy, y - (cy + dy));
