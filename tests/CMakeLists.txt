@@ -64,6 +64,13 @@ target_link_libraries(emulated_warp_tests PRIVATE GTest::gtest_main porosph_warn
 target_include_directories(emulated_warp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
 add_test(NAME emulated_warp COMMAND emulated_warp_tests)
 set_tests_properties(emulated_warp PROPERTIES LABELS unit)
+# the same with the candidates tested in chunks (POROSPH_SWEEP_CHUNKED, a variant being timed)
+add_executable(emulated_warp_chunked_tests unit/test_batched_neighbours_warp.cpp)
+target_link_libraries(emulated_warp_chunked_tests PRIVATE GTest::gtest_main porosph_warnings)
+target_include_directories(emulated_warp_chunked_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
+target_compile_definitions(emulated_warp_chunked_tests PRIVATE POROSPH_SWEEP_CHUNKED=1)
+add_test(NAME emulated_warp_chunked COMMAND emulated_warp_chunked_tests)
+set_tests_properties(emulated_warp_chunked PROPERTIES LABELS unit)
 
 # The GPU's own pieces against brute force (needs a GPU to run; built wherever nvcc is).
 if(POROSPH_HAVE_CUDA)

@@ -28,6 +28,11 @@ namespace porosph {
 #endif
 constexpr int kGpuSweepBatch = POROSPH_SWEEP_BATCH;
 
+// Candidates tested in chunks without votes (1) or with two votes each (0): a variant to time.
+#ifndef POROSPH_SWEEP_CHUNKED
+#define POROSPH_SWEEP_CHUNKED 0
+#endif
+
 }  // namespace porosph
 
 #if defined(__CUDACC__)
@@ -108,12 +113,10 @@ __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid
     at[0] += cell_shift(g, 0, dx, 0);
     at[1] += cell_shift(g, 1, dy, 0);
     if constexpr (D == 3) at[D - 1] += cell_shift(g, D - 1, dz, 0);
-    for (;;) {
-      if (__any_sync(lanes, count == Batch)) drain(false);
-      const bool more = j < end;
-      if (!__any_sync(lanes, more)) break;
-      if (!more) continue;
-      while (j >= bound) {  // into the next non-empty cell of the run
+    // The next candidate of this thread's range: into the next non-empty cell of the run where j has
+    // left the current one, then the distance test.
+    const auto test = [&] {
+      while (j >= bound) {
         ++dx;
         ++k;
         at[0] = ri[0] + cell_shift(g, 0, dx, 0);
@@ -130,7 +133,27 @@ __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid
         }
       }
       ++j;
+    };
+#if POROSPH_SWEEP_CHUNKED
+    // In chunks that the fullest thread has room for: two reductions per chunk instead of two votes per
+    // candidate.
+    for (;;) {
+      const unsigned steps = __reduce_max_sync(lanes, j < end ? end - j : 0u);
+      if (steps == 0) break;
+      const unsigned room = static_cast<unsigned>(Batch) - __reduce_max_sync(lanes, static_cast<unsigned>(count));
+      const unsigned chunk = steps < room ? steps : room;
+      for (unsigned s = 0; s < chunk; ++s)
+        if (j < end) test();
+      if (__any_sync(lanes, count == Batch)) drain(false);
     }
+#else
+    for (;;) {
+      if (__any_sync(lanes, count == Batch)) drain(false);
+      const bool more = j < end;
+      if (!__any_sync(lanes, more)) break;
+      if (more) test();
+    }
+#endif
   }
   drain(true);
 #endif

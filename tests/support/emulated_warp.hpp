@@ -51,14 +51,18 @@ struct Warp {
 };
 inline Warp* warp = nullptr;
 
-// Every thread of mask deposits its value; all see the combination (0: any, 1: ballot).
+// Every thread of mask deposits its value; all see the combination (0: any, 1: ballot, 2: maximum).
 inline unsigned vote(unsigned mask, unsigned v, int how) {
   if (mask != warp->mask) std::abort();  // the loop must vote with the threads that called it
   warp->value[threadIdx.x] = v;
   warp->meet->arrive_and_wait();
   unsigned r = 0;
   for (int lane = 0; lane < 32; ++lane)
-    if ((mask >> lane & 1u) && warp->value[lane]) r |= how == 0 ? 1u : 1u << lane;
+    if (how == 2) {
+      if ((mask >> lane & 1u) && warp->value[lane] > r) r = warp->value[lane];
+    } else if ((mask >> lane & 1u) && warp->value[lane]) {
+      r |= how == 0 ? 1u : 1u << lane;
+    }
   warp->meet->arrive_and_wait();
   return r;
 }
@@ -84,3 +88,4 @@ inline void run_warp(unsigned mask, const std::function<void(unsigned)>& body) {
 inline unsigned __activemask() { return emulated::warp->mask; }
 inline bool __any_sync(unsigned mask, bool p) { return emulated::vote(mask, p, 0) != 0; }
 inline unsigned __ballot_sync(unsigned mask, bool p) { return emulated::vote(mask, p, 1); }
+inline unsigned __reduce_max_sync(unsigned mask, unsigned v) { return emulated::vote(mask, v, 2); }
