@@ -162,3 +162,20 @@ __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid
 }  // namespace porosph
 
 #endif
+
+namespace porosph {
+
+// The neighbour loop of the fluid sweeps and the wall pass: the batched one in the CUDA backend's device
+// code when POROSPH_GPU_BATCHED_SWEEP is on, for_each_neighbour_within everywhere else.
+template <int D, class Real, class Visit>
+PSPH_HD void for_each_sweep_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_sort_key,
+                                      const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, uint32_t self,
+                                      Visit&& visit, Candidates which) {
+#if PSPH_DEVICE_CODE && POROSPH_GPU_BATCHED_SWEEP
+  for_each_neighbour_within_batched<kGpuSweepBatch>(g, cell_begin, own_sort_key, xr, ri, support2, self, visit, which);
+#else
+  for_each_neighbour_within(g, cell_begin, own_sort_key, xr, ri, support2, self, visit, which);
+#endif
+}
+
+}  // namespace porosph

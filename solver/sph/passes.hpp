@@ -4,7 +4,6 @@
 //   MomentumPass    dv/dt, XSPH and shifting       (symplectic integrator, second sweep)
 //   FusedPass       both in one sweep              (Verlet integrator)
 #include "neighbours/batched_neighbour_loop.hpp"
-#include "neighbours/neighbour_loop.hpp"
 #include "sph/pair_terms.hpp"
 
 namespace porosph {
@@ -34,12 +33,8 @@ struct FluidPass {
       if constexpr (do_cont) t.continuity(nb, rij, r2, k, drho);
       if constexpr (do_mom) t.momentum(nb, rij, r2, k, acc, xs, sh);
     };
-#if PSPH_DEVICE_CODE && POROSPH_GPU_BATCHED_SWEEP
-    for_each_neighbour_within_batched<kGpuSweepBatch>(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit,
-                                                      Candidates::fluid_and_walls);
-#else
-    for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit);
-#endif
+    for_each_sweep_neighbour(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit,
+                             Candidates::fluid_and_walls);
     if constexpr (do_cont && !do_mom) p.set_drho(i, drho);
     if constexpr (do_mom) {
       acc += s.gravity;

@@ -3,7 +3,6 @@
 // its EOS, a density) and the no-slip ghost velocity; every fluid particle gets its EOS pressure, which
 // the momentum sweep then reads instead of evaluating the EOS once per pair. Runs before that sweep.
 #include "neighbours/batched_neighbour_loop.hpp"
-#include "neighbours/neighbour_loop.hpp"
 #include "physics/wall_adami.hpp"
 #include "sph/pair_kernel.hpp"
 #include "sph/particle_view.hpp"
@@ -43,12 +42,7 @@ struct WallPassFunctor {
       sums.add(w, fluid_pressure(p, s, j, tj, rho_j), p.vel(j), rho_j, rij);
     };
     // Only fluid neighbours count: the wall block of each cell is skipped whole.
-#if PSPH_DEVICE_CODE && POROSPH_GPU_BATCHED_SWEEP
-    for_each_neighbour_within_batched<kGpuSweepBatch>(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit,
-                                                      Candidates::fluid_only);
-#else
-    for_each_neighbour_within(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit, Candidates::fluid_only);
-#endif
+    for_each_sweep_neighbour(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit, Candidates::fluid_only);
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;
     V v_ghost;
