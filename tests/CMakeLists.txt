@@ -58,19 +58,20 @@ set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)
 
 # The GPU's batched neighbour loop on the host, its warps emulated: an executable of its own, since its
 # PoroSPH headers are compiled as device code (support/emulated_warp.hpp) and must not meet the host
-# definitions of other test files.
-add_executable(emulated_warp_tests unit/test_batched_neighbours_warp.cpp)
-target_link_libraries(emulated_warp_tests PRIVATE GTest::gtest_main porosph_warnings)
-target_include_directories(emulated_warp_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
-add_test(NAME emulated_warp COMMAND emulated_warp_tests)
-set_tests_properties(emulated_warp PROPERTIES LABELS unit)
-# the same with the candidates tested in chunks (POROSPH_SWEEP_CHUNKED, a variant being timed)
-add_executable(emulated_warp_chunked_tests unit/test_batched_neighbours_warp.cpp)
-target_link_libraries(emulated_warp_chunked_tests PRIVATE GTest::gtest_main porosph_warnings)
-target_include_directories(emulated_warp_chunked_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
-target_compile_definitions(emulated_warp_chunked_tests PRIVATE POROSPH_SWEEP_CHUNKED=1)
-add_test(NAME emulated_warp_chunked COMMAND emulated_warp_chunked_tests)
-set_tests_properties(emulated_warp_chunked PROPERTIES LABELS unit)
+# definitions of other test files. emulated_warp_chunked: the same with the candidates tested in chunks
+# (POROSPH_SWEEP_CHUNKED, a variant being timed).
+foreach(chunked 0 1)
+  set(name emulated_warp)
+  if(chunked)
+    string(APPEND name _chunked)
+  endif()
+  add_executable(${name}_tests unit/test_batched_neighbours_warp.cpp)
+  target_link_libraries(${name}_tests PRIVATE GTest::gtest_main porosph_warnings)
+  target_include_directories(${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/solver)
+  target_compile_definitions(${name}_tests PRIVATE POROSPH_SWEEP_CHUNKED=${chunked})
+  add_test(NAME ${name} COMMAND ${name}_tests)
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endforeach()
 
 # The GPU's own pieces against brute force (needs a GPU to run; built wherever nvcc is).
 if(POROSPH_HAVE_CUDA)
