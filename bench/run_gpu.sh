@@ -27,25 +27,39 @@ if [ -n "${PREBUILT:-}" ] && LD_LIBRARY_PATH="$PREBUILT" "$PREBUILT/validation_t
   SKIP_BUILD=1
   log "using prebuilt binaries from $PREBUILT"
 fi
+# cmake_build DIR LOG "EXTRA CMAKE ARGUMENTS" TARGET...: a Release build for sm_90 with the carried
+# dependencies; the log's tail on failure.
+cmake_build() {
+  local dir=$1 logf=$2 extra=$3
+  shift 3
+  # shellcheck disable=SC2086 # extra holds whole arguments
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 $extra \
+    -DCMAKE_PREFIX_PATH="$root/.deps/root/usr" -DPOROSPH_GTEST_SOURCE="$root/.deps/googletest" >"$logf" 2>&1 &&
+    cmake --build "$dir" -j "$(nproc)" --target "$@" >>"$logf" 2>&1 || { tail -40 "$logf"; return 1; }
+}
 if [ "${SKIP_BUILD:-0}" != 1 ]; then
   log build
-  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 \
-    -DCMAKE_PREFIX_PATH="$root/.deps/root/usr" -DPOROSPH_GTEST_SOURCE="$root/.deps/googletest" >"$out/build.log" 2>&1 &&
-    cmake --build "$build" -j "$(nproc)" --target porosph-bench gpu-roofline validation_tests multiphase_tests porosph \
-      gpu_unit_tests >>"$out/build.log" 2>&1 || { tail -40 "$out/build.log"; exit 1; }
+  cmake_build "$build" "$out/build.log" "" porosph-bench gpu-roofline validation_tests multiphase_tests porosph \
+    gpu_unit_tests || exit 1
 fi
 case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
 
+# gpu_tests NAME UNIT VALIDATION MULTIPHASE: one build's GPU unit, validation and multiphase tests, logged
+# as $out/NAME_*.log.
+gpu_tests() {
+  log "$1: gpu unit tests"
+  "$2" >"$out/$1_unit.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/$1_unit.log" | tee -a "$out/summary.txt"
+  log "$1: gpu tests"
+  "$3" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/$1_tests.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/$1_tests.log" | tee -a "$out/summary.txt"
+  log "$1: gpu multiphase tests"
+  "$4" --gtest_filter='*/cuda' >"$out/$1_multiphase.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]" "$out/$1_multiphase.log" | tee -a "$out/summary.txt"
+}
+
 part_tests() {
-  log gpu unit tests
-  "$(dirname "$tests_bin")/gpu_unit_tests" >"$out/gpu_unit.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/gpu_unit.log" | tee -a "$out/summary.txt"
-  log gpu tests
-  "$tests_bin" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/gpu_tests.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/gpu_tests.log" | tee -a "$out/summary.txt"
-  log gpu multiphase tests
-  "$mp_tests_bin" --gtest_filter='*/cuda' >"$out/gpu_multiphase.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]" "$out/gpu_multiphase.log" | tee -a "$out/summary.txt"
+  gpu_tests gpu "$(dirname "$tests_bin")/gpu_unit_tests" "$tests_bin" "$mp_tests_bin"
 }
 
 part_sanitizers() {
@@ -139,20 +153,11 @@ part_batched() {
   if [ -z "$bb" ]; then
     bb=${BATCHED_BUILD:-build-gpu-batched}
     log "build (batched sweeps)"
-    cmake -S . -B "$bb" -G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPOROSPH_GPU_BATCHED_SWEEP=ON \
-      -DCMAKE_PREFIX_PATH="$root/.deps/root/usr" -DPOROSPH_GTEST_SOURCE="$root/.deps/googletest" >"$out/build-batched.log" 2>&1 &&
-      cmake --build "$bb" -j "$(nproc)" --target porosph-bench validation_tests multiphase_tests gpu_unit_tests \
-        >>"$out/build-batched.log" 2>&1 || { tail -40 "$out/build-batched.log"; return; }
+    cmake_build "$bb" "$out/build-batched.log" -DPOROSPH_GPU_BATCHED_SWEEP=ON porosph-bench validation_tests \
+      multiphase_tests gpu_unit_tests || return
   fi
   bin() { for f in "$bb/$1" "$bb/bench/$1" "$bb/tests/$1"; do [ -x "$f" ] && { echo "$f"; return; }; done; }
-  log "batched: gpu unit tests"
-  "$(bin gpu_unit_tests)" >"$out/batched_unit.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/batched_unit.log" | tee -a "$out/summary.txt"
-  log "batched: gpu tests"
-  "$(bin validation_tests)" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/batched_tests.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |FAILED \]|relative L2|difference" "$out/batched_tests.log" | tee -a "$out/summary.txt"
-  "$(bin multiphase_tests)" --gtest_filter='*/cuda' >"$out/batched_multiphase.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/batched_multiphase.log" | tee -a "$out/summary.txt"
+  gpu_tests batched "$(bin gpu_unit_tests)" "$(bin validation_tests)" "$(bin multiphase_tests)"
   for round in 1 2; do
     for b in "$bench" "$(bin porosph-bench)"; do
       log "round $round: $b dambreak3d dp=0.0035"
@@ -213,7 +218,7 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit_var="TIME_$part"
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
-    export -f log "part_$part"
+    export -f log cmake_build gpu_tests "part_$part"
     export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD
     # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed
     timeout -k 5 "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
