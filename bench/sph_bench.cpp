@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"porosph-bench: particle-steps per second of a case"};
   std::string case_dir, device = "cpu";
   int threads = 0, steps = 200, warmup = 20, reach = 0;
-  bool cell_by_cell = false, no_cull = false;
+  bool cell_by_cell = false, no_cull = false, generic_terms = false;
   std::vector<std::string> overrides;
   app.add_option("CASE", case_dir, "case directory or case.toml")->required();
   app.add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda", "cpu-float"}));
@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
                "cuda, cpu-float: sweep the adjacent cells one by one instead of by rows (the same sums)");
   app.add_flag("--no-cull", no_cull,
                "sweep every adjacent cell, also those beyond a particle's search radius (the same sums)");
+  app.add_flag("--generic-terms", generic_terms,
+               "the fluid sweep that reads every term switch from the case, also where one is built for its terms "
+               "(the same sums)");
   app.add_option("--set", overrides, "override a case value (section.key=value)")
       ->type_size(1)
       ->expected(1)
@@ -35,7 +38,8 @@ int main(int argc, char** argv) {
   try {
     const CaseConfig cfg = read_case(case_dir, overrides);
     const ParticleSet ps = build_particles(cfg);
-    auto backend = make_backend(cfg.physics, BackendOptions{device, threads, 0, reach, cell_by_cell, no_cull});
+    auto backend =
+        make_backend(cfg.physics, BackendOptions{device, threads, 0, reach, cell_by_cell, no_cull, generic_terms});
     backend->upload(ps);
     const PhysicsSetup& ph = cfg.physics;
     // a fixed step from the initial state keeps runs comparable

@@ -48,10 +48,11 @@ add_executable(validation_tests
   validation/test_rest_box.cpp
   validation/test_channel_flows.cpp
   validation/test_backend_agreement.cpp
+  validation/test_term_sets.cpp
   validation/test_transport.cpp
   validation/test_seed_resolution_gpu.cpp)
 target_link_libraries(validation_tests PRIVATE porosph_test_support porosph_warnings)
-add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendAgreement.CpuFloat*)  # cpu, cpufloat
+add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendAgreement.CpuFloat*:TermSetOf.*)  # cpu, cpufloat
 set_tests_properties(validation PROPERTIES LABELS validation TIMEOUT 900)
 add_test(NAME gpu_validation COMMAND validation_tests --gtest_filter=*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*)
 set_tests_properties(gpu_validation PROPERTIES LABELS gpu TIMEOUT 900)

@@ -45,6 +45,8 @@ struct BackendOptions {
                                // not by rows (the same sums; for benchmarks)
   bool no_cull = false;        // sweep every adjacent cell, also those beyond a particle's reach (the same
                                // sums; for benchmarks)
+  bool generic_terms = false;  // the fluid sweep that reads every term switch from the case, also where
+                               // one is built for its terms (the same sums; for benchmarks and tests)
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);

@@ -14,7 +14,7 @@ class StepperBackend final : public Backend {
                  bool cell_relative, SweepOptions sweep = {})
       : exec_(std::move(exec)),
         stepper_(*exec_, make_grid<D, Real>(setup, reach, cell_relative, sweep), make_sph_params<D, Real>(setup),
-                 setup.integrator, setup.verlet_reset, make_species_params<Real>(setup)),
+                 setup.integrator, setup.verlet_reset, make_species_params<Real>(setup), sweep.fixed_terms),
         description_(std::move(description)) {}
 
   std::string description() const override { return description_; }

@@ -1,12 +1,13 @@
 #pragma once
-// How a backend sweeps its cells (neighbour_loop.hpp): switches for benchmarks, the same pairs and the
-// same sums either way.
+// How a backend sweeps its cells (neighbour_loop.hpp) and which sweep it runs: switches for benchmarks,
+// the same pairs and the same sums either way.
 
 namespace porosph {
 
 struct SweepOptions {
-  bool by_rows = true;  // cell-relative storage: each x-row of adjacent cells as one index range
-  bool cull = true;     // skip the adjacent cells that lie wholly beyond a particle's search radius
+  bool by_rows = true;      // cell-relative storage: each x-row of adjacent cells as one index range
+  bool cull = true;         // skip the adjacent cells that lie wholly beyond a particle's search radius
+  bool fixed_terms = true;  // the sweep built for the case's terms where one is (sph/term_set.hpp)
 };
 
 }  // namespace porosph

@@ -10,6 +10,7 @@
 #include "sph/pair_kernel.hpp"
 #include "sph/particle_view.hpp"
 #include "sph/sph_params.hpp"
+#include "sph/term_set.hpp"
 
 namespace porosph {
 
@@ -24,10 +25,9 @@ struct Neighbour {
   Vec<Real, D> v;  // a wall's ghost velocity
 };
 
-// Multiphase false: a sweep of a case without any multiphase term (adaptive h, walls of several phases,
-// harmonic viscosity, pairwise forces, shifting), for which they are constant false and compiled out:
-// fewer registers on the GPU, so more warps in flight.
-template <int D, class Real, bool Multiphase = true>
+// T: the terms this sweep is built for (sph/term_set.hpp). A switch that T fixes is a constant and the
+// terms it turns off are compiled out: fewer instructions and registers, so more warps in flight.
+template <int D, class Real, TermSet T = TermSet::any>
 struct PairTerms {
   using V = Vec<Real, D>;
 
@@ -38,14 +38,25 @@ struct PairTerms {
   V vi;
   Real rho_i, p_i, c_i, mu_i, h_i, inv_m_i;
 
-  PSPH_HD bool variable_h() const { return Multiphase && s.mp.variable_h; }
-  PSPH_HD bool multiphase_walls() const { return Multiphase && s.mp.multiphase_walls; }
-  PSPH_HD bool harmonic_viscosity() const { return Multiphase && s.mp.harmonic_viscosity; }
-  PSPH_HD bool pairwise() const { return Multiphase && s.mp.pairwise; }
-  PSPH_HD bool shifting() const { return Multiphase && s.mp.shifting; }
+  static constexpr bool kMultiphase = switches_of(T).multiphase, kFixed = switches_of(T).fixed;
+  PSPH_HD bool variable_h() const { return kMultiphase && s.mp.variable_h; }
+  PSPH_HD bool multiphase_walls() const { return kMultiphase && s.mp.multiphase_walls; }
+  PSPH_HD bool harmonic_viscosity() const { return kMultiphase && s.mp.harmonic_viscosity; }
+  PSPH_HD bool pairwise() const { return kMultiphase && s.mp.pairwise; }
+  PSPH_HD bool shifting() const { return kMultiphase && s.mp.shifting; }
+  PSPH_HD bool laminar() const { return kFixed ? switches_of(T).laminar : s.laminar; }
+  PSPH_HD bool artificial() const { return kFixed ? switches_of(T).artificial : s.artificial; }
+  PSPH_HD bool xsph() const { return kFixed ? switches_of(T).xsph : s.xsph; }
+  PSPH_HD bool molteni() const {
+    return kFixed ? switches_of(T).molteni : s.density_diffusion == DensityDiffusion::molteni;
+  }
+  PSPH_HD PressureForm pressure_form() const { return kFixed ? switches_of(T).pressure : s.pressure_form; }
+  PSPH_HD ContinuityForm continuity_form() const { return kFixed ? switches_of(T).continuity : s.continuity_form; }
+  // A fixed set has one phase.
+  static PSPH_HD uint32_t phase_of(uint32_t tag) { return kFixed ? 0u : Tag::phase(tag); }
 
   PSPH_HD PairTerms(const ParticleView<D, Real>& p_, const SphParams<D, Real>& s_, uint32_t i_)
-      : p(p_), s(s_), i(i_), phase_i(Tag::phase(p_.tag[i_])), ph_i(s_.phase[phase_i]) {
+      : p(p_), s(s_), i(i_), phase_i(phase_of(p_.tag[i_])), ph_i(s_.phase[phase_i]) {
     const Lanes4<Real> vp = p.vp[i];
     vi = vp.template head<D>();
     p_i = vp.c[3];
@@ -82,9 +93,9 @@ struct PairTerms {
                           Real& drho) const {
     // A wall enters with its prescribed velocity: no penetration, whatever its ghost velocity is.
     const V vj = nb.fluid ? nb.v : s.group[Tag::group(nb.tag)].velocity;
-    drho += continuity_pair(s.continuity_form, nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
+    drho += continuity_pair(continuity_form(), nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
-    if (nb.fluid && s.density_diffusion == DensityDiffusion::molteni && Tag::phase(nb.tag) == phase_i) {
+    if (nb.fluid && molteni() && phase_of(nb.tag) == phase_i) {
       const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
       drho += density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
     }
@@ -94,20 +105,20 @@ struct PairTerms {
   PSPH_HD void momentum(const Neighbour<D, Real>& nb, const V& rij, Real r2, const PairKernel<D, Real>& k, V& acc,
                         V& xs, ShiftingSums<Real, D>& sh) const {
     // a wall acts as i's phase (sound speed and viscosity too)
-    const PhaseParams<Real>& ph_j = nb.fluid ? s.phase[Tag::phase(nb.tag)] : ph_i;
+    const PhaseParams<Real>& ph_j = nb.fluid ? s.phase[phase_of(nb.tag)] : ph_i;
     const Real m_j = nb.m, rho_j = nb.rho;
     const V vij = vi - nb.v;  // a wall carries its ghost velocity here
-    Real coef = pressure_pair(s.pressure_form, m_j, p_i, nb.p, rho_i, rho_j);
-    if (s.artificial)
+    Real coef = pressure_pair(pressure_form(), m_j, p_i, nb.p, rho_i, rho_j);
+    if (artificial())
       coef += artificial_viscosity_pair(s.artificial_alpha, k.w.h, m_j, c_i, ph_j.eos.c0, rho_i, rho_j, dot(vij, rij),
                                         r2, k.eta2);
     acc += rij * (coef * k.f);
-    if (s.laminar) {
+    if (laminar()) {
       Real mu_a = mu_i, mu_b = rho_j * ph_j.nu;
       if (harmonic_viscosity()) mu_a = mu_b = porosph::harmonic_viscosity(mu_a, mu_b);
       acc += vij * laminar_viscosity_pair(m_j, mu_a, mu_b, rho_i, rho_j, r2 * k.f, r2, k.eta2);
     }
-    if (s.xsph && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
+    if (xsph() && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
     if (pairwise()) {
       const Real s_ij = nb.fluid ? s.mp.s_fluid[phase_i][Tag::phase(nb.tag)] : s.mp.s_wall[phase_i][Tag::group(nb.tag)];
       if (s_ij != Real(0)) acc += rij * pairwise_force_pair(s_ij, r2, Real(0.5) * k.w.inv_h, inv_m_i);

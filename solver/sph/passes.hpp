@@ -10,8 +10,8 @@ namespace porosph {
 
 enum class Sums { continuity = 1, momentum = 2, both = 3 };
 
-// Multiphase: see PairTerms (false: the case has no multiphase term, which the sweep then leaves out).
-template <int D, class Real, Sums What, bool Multiphase = true>
+// T: the terms the sweep is built for (sph/term_set.hpp).
+template <int D, class Real, Sums What, TermSet T = TermSet::any>
 struct FluidPass {
   ParticleView<D, Real> p;
   SphParams<D, Real> s;
@@ -22,7 +22,7 @@ struct FluidPass {
     if (!Tag::is_fluid(p.tag[i]) || p.key[i] == p.grid.lost_key()) return;
     constexpr bool do_cont = (static_cast<int>(What) & 1) != 0;
     constexpr bool do_mom = (static_cast<int>(What) & 2) != 0;
-    const PairTerms<D, Real, Multiphase> t(p, s, i);
+    const PairTerms<D, Real, T> t(p, s, i);
     const V ri = p.rel(i);
     Real drho = Real(0);
     V acc = V::zero(), xs = V::zero();
@@ -43,7 +43,7 @@ struct FluidPass {
         p.ad[i] = Lanes4<Real>::template make<D>(acc, drho);  // one 16-byte store
       else
         p.set_acc(i, acc);
-      if (s.xsph) PV::store(p.xsph, i, xs);
+      if (t.xsph()) PV::store(p.xsph, i, xs);
       if (t.shifting())
         PV::store(p.shift, i,
                   sh.velocity(s.mp.shift_a * t.h_i, sqrt_of(norm2(t.vi)), s.mp.shift_surface_threshold,
@@ -52,18 +52,11 @@ struct FluidPass {
   }
 };
 
-template <int D, class Real, bool Multiphase = true>
-using ContinuityPass = FluidPass<D, Real, Sums::continuity, Multiphase>;
-template <int D, class Real, bool Multiphase = true>
-using MomentumPass = FluidPass<D, Real, Sums::momentum, Multiphase>;
-template <int D, class Real, bool Multiphase = true>
-using FusedPass = FluidPass<D, Real, Sums::both, Multiphase>;
-
-// Whether a case needs the multiphase terms of the fluid sweeps (FluidPass<..., true>).
-template <int D, class Real>
-PSPH_HD bool has_multiphase_terms(const SphParams<D, Real>& s) {
-  const auto& m = s.mp;
-  return m.variable_h || m.multiphase_walls || m.harmonic_viscosity || m.pairwise || m.shifting;
-}
+template <int D, class Real, TermSet T = TermSet::any>
+using ContinuityPass = FluidPass<D, Real, Sums::continuity, T>;
+template <int D, class Real, TermSet T = TermSet::any>
+using MomentumPass = FluidPass<D, Real, Sums::momentum, T>;
+template <int D, class Real, TermSet T = TermSet::any>
+using FusedPass = FluidPass<D, Real, Sums::both, T>;
 
 }  // namespace porosph

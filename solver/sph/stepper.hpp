@@ -28,13 +28,14 @@ class Stepper {
 
   Stepper(Exec& exec, const CellGrid<D, Real>& grid, const SphParams<D, Real>& params,
           Integrator integrator = Integrator::symplectic, int verlet_reset = 40,
-          const SpeciesParams<Real>& species = SpeciesParams<Real>{})
+          const SpeciesParams<Real>& species = SpeciesParams<Real>{}, bool fixed_terms = true)
       : exec_(exec),
         grid_(grid),
         params_(params),
         integrator_(integrator),
         verlet_reset_(verlet_reset),
-        species_(exec, species) {}
+        species_(exec, species),
+        fixed_terms_(fixed_terms) {}
 
   void set_params(const SphParams<D, Real>& params) { params_ = params; }
   const SphParams<D, Real>& params() const { return params_; }
@@ -300,13 +301,12 @@ class Stepper {
     lap(StageTimes::neighbours);
   }
 
-  // A fluid sweep, built without the multiphase terms when the case has none.
-  template <template <int, class, bool> class Pass>
+  // A fluid sweep built for the case's terms (sph/term_set.hpp).
+  template <template <int, class, TermSet> class Pass>
   void sweep() {
-    if (has_multiphase_terms(params_))
-      exec_.for_each(n_, Pass<D, Real, true>{view(), params_});
-    else
-      exec_.for_each(n_, Pass<D, Real, false>{view(), params_});
+    with_term_set(term_set_of(params_, fixed_terms_), [&](auto t) {
+      exec_.for_each(n_, Pass<D, Real, decltype(t)::value>{view(), params_});
+    });
   }
 
   StepStats compute_stats() {
@@ -420,6 +420,7 @@ class Stepper {
   Buf<uint32_t> tag_, id_, key_, perm_, cell_begin_;
   StepStats last_stats_;
   SpeciesState<D, Real, Exec> species_;
+  bool fixed_terms_;  // the fluid sweeps built for the case's terms where one is (sph/term_set.hpp)
   bool timing_ = false;
   StageTimes times_;
   std::chrono::steady_clock::time_point last_;

@@ -5,16 +5,16 @@
 
 namespace porosph {
 
-// The single-phase 3D Verlet sweep held to 56 registers (36 resident warps per SM instead of 32 at 64
-// registers, 40 bytes of spills): 13 % faster on an H100; 48 registers (188 bytes of spills) gained less
-// (bench/RESULTS.md, 2026-12-15).
+// The 3D Verlet sweeps without multiphase terms held to 56 registers (36 resident warps per SM instead of
+// 32 at 64 registers, 40 bytes of spills): 13 % faster on an H100; 48 registers (188 bytes of spills)
+// gained less (bench/RESULTS.md, 2026-12-15).
 // (POROSPH_SWEEP_MIN_BLOCKS: a compile definition to time other bounds with the batched sweeps, bench/README.md)
 #ifndef POROSPH_SWEEP_MIN_BLOCKS
 #define POROSPH_SWEEP_MIN_BLOCKS 9
 #endif
-template <>
-struct MinBlocksPerSm<FusedPass<3, float, false>> {
-  static constexpr int value = POROSPH_SWEEP_MIN_BLOCKS;
+template <TermSet T>
+struct MinBlocksPerSm<FusedPass<3, float, T>> {
+  static constexpr int value = T == TermSet::any ? 1 : POROSPH_SWEEP_MIN_BLOCKS;
 };
 
 bool cuda_backend_compiled() { return true; }

@@ -1,0 +1,88 @@
+#pragma once
+// The pair terms a fluid sweep is compiled for. In a sweep built for a fixed set the case's term switches
+// are constants, so its pair loop carries no branch, parameter load or reciprocal for a term the case
+// does not use (on the 3D dam break a fifth of a pair's instructions on sm_90, bench/README.md), as
+// DualSPHysics does with a template per switch combination. A case that matches no fixed set runs the
+// sweep that reads its switches from SphParams; the sums are the same either way.
+#include <type_traits>
+
+#include "sph/sph_params.hpp"
+
+namespace porosph {
+
+enum class TermSet : int {
+  any,            // every switch from the case, the multiphase terms included
+  no_multiphase,  // no multiphase term (adaptive h, walls of several phases, harmonic viscosity, pairwise
+                  // forces, shifting); the other switches from the case
+  free_surface,   // one phase, no multiphase term, Monaghan pressure, standard continuity, artificial
+                  // viscosity and Molteni density diffusion; no laminar viscosity, no XSPH (dam breaks)
+  viscous,        // one phase, no multiphase term, Monaghan pressure, standard continuity, laminar
+                  // viscosity; no artificial viscosity, no density diffusion, no XSPH (pore flow)
+};
+
+// What a sweep built for a set knows of the case's switches; with fixed false it reads them from SphParams.
+struct TermSwitches {
+  bool multiphase;  // a multiphase term may be on (then read from SphParams::mp)
+  bool fixed;       // the switches below are the case's
+  bool laminar, artificial, xsph, molteni;
+  PressureForm pressure;
+  ContinuityForm continuity;
+};
+
+PSPH_HD constexpr TermSwitches switches_of(TermSet t) {
+  constexpr PressureForm mon = PressureForm::symmetric;
+  constexpr ContinuityForm std_c = ContinuityForm::standard;
+  switch (t) {
+    case TermSet::free_surface:
+      return {false, true, false, true, false, true, mon, std_c};
+    case TermSet::viscous:
+      return {false, true, true, false, false, false, mon, std_c};
+    case TermSet::no_multiphase:
+      return {false, false, false, false, false, false, mon, std_c};
+    case TermSet::any:
+      break;
+  }
+  return {true, false, false, false, false, false, mon, std_c};
+}
+
+// Whether a case needs the multiphase terms of the fluid sweeps.
+template <int D, class Real>
+bool has_multiphase_terms(const SphParams<D, Real>& s) {
+  const auto& m = s.mp;
+  return m.variable_h || m.multiphase_walls || m.harmonic_viscosity || m.pairwise || m.shifting;
+}
+
+// The set a case's sweeps run with: the fixed set its switches match (fixed false: none), else the most
+// general one it needs.
+template <int D, class Real>
+TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true) {
+  if (has_multiphase_terms(s)) return TermSet::any;
+  if (fixed && s.n_phases == 1)
+    for (const TermSet t : {TermSet::free_surface, TermSet::viscous}) {
+      const TermSwitches w = switches_of(t);
+      if (s.laminar == w.laminar && s.artificial == w.artificial && s.xsph == w.xsph &&
+          (s.density_diffusion == DensityDiffusion::molteni) == w.molteni && s.pressure_form == w.pressure &&
+          s.continuity_form == w.continuity)
+        return t;
+    }
+  return TermSet::no_multiphase;
+}
+
+// Calls f(std::integral_constant<TermSet, t>{}): the run-time set as a compile-time one.
+template <class F>
+void with_term_set(TermSet t, F&& f) {
+  using C = std::integral_constant<TermSet, TermSet::any>;
+  switch (t) {
+    case TermSet::no_multiphase:
+      return f(std::integral_constant<TermSet, TermSet::no_multiphase>{});
+    case TermSet::free_surface:
+      return f(std::integral_constant<TermSet, TermSet::free_surface>{});
+    case TermSet::viscous:
+      return f(std::integral_constant<TermSet, TermSet::viscous>{});
+    case TermSet::any:
+      break;
+  }
+  f(C{});
+}
+
+}  // namespace porosph
