@@ -19,6 +19,7 @@ struct CaseRun {
   std::filesystem::path dir;
   std::vector<std::string> overrides;
   int steps;
+  double v_max;  // bound of a healthy run's speed
 };
 
 // Relative L2 differences of fluid velocity and of density - rho0 after the steps, fixed set against
@@ -33,7 +34,10 @@ void difference(const CaseRun& c, const std::string& device, TermSet expected, d
     opt.generic_terms = k == 1;
     auto be = make_backend(cfg.physics, opt);
     be->upload(ps);
-    for (int s = 0; s < c.steps; ++s) be->step(cfg.time.dt_fixed);
+    StepStats st;
+    for (int s = 0; s < c.steps; ++s) st = be->step(cfg.time.dt_fixed);
+    // a run that blew up would compare noise
+    ASSERT_TRUE(std::isfinite(st.v_max2) && st.v_max2 < c.v_max * c.v_max) << c.dir << ": |v| " << std::sqrt(st.v_max2);
     be->download(out[k]);
   }
   const double rho0 = cfg.physics.phases[0].rho0;
@@ -59,8 +63,9 @@ class TermSets : public OnBackend {};
 
 TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
   const CaseRun runs[] = {
-      {source_root() / "bench" / "dambreak2d", {"particles.dp=0.04", "time.dt=2e-4"}, 300},
-      {source_root() / "tutorials" / "poiseuille", {"particles.dp=5e-5", "time.dt=1.5e-5"}, 300},
+      // 0.1 s of the collapse (CFL 0.16; free fall from 2 m reaches 6.3 m/s)
+      {source_root() / "bench" / "dambreak2d", {"particles.dp=0.04", "time.dt=1e-4"}, 1000, 6.3},
+      {source_root() / "tutorials" / "poiseuille", {"particles.dp=5e-5", "time.dt=1.5e-5"}, 300, 1e-4},
   };
   const TermSet sets[] = {TermSet::free_surface, TermSet::viscous};
   // The same operations in the same order on the CPU: equal to round-off. The GPU build (fast math) may
