@@ -68,21 +68,23 @@ TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true) {
   return TermSet::no_multiphase;
 }
 
-// Calls f(std::integral_constant<TermSet, t>{}): the run-time set as a compile-time one.
+// Calls f(TermSetConstant<t>{}): the run-time set as a compile-time one.
+template <TermSet T>
+using TermSetConstant = std::integral_constant<TermSet, T>;
+
 template <class F>
 void with_term_set(TermSet t, F&& f) {
-  using C = std::integral_constant<TermSet, TermSet::any>;
   switch (t) {
     case TermSet::no_multiphase:
-      return f(std::integral_constant<TermSet, TermSet::no_multiphase>{});
+      return f(TermSetConstant<TermSet::no_multiphase>{});
     case TermSet::free_surface:
-      return f(std::integral_constant<TermSet, TermSet::free_surface>{});
+      return f(TermSetConstant<TermSet::free_surface>{});
     case TermSet::viscous:
-      return f(std::integral_constant<TermSet, TermSet::viscous>{});
+      return f(TermSetConstant<TermSet::viscous>{});
     case TermSet::any:
       break;
   }
-  f(C{});
+  f(TermSetConstant<TermSet::any>{});
 }
 
 }  // namespace porosph
