@@ -44,14 +44,13 @@ struct PairTerms {
   PSPH_HD bool harmonic_viscosity() const { return kMultiphase && s.mp.harmonic_viscosity; }
   PSPH_HD bool pairwise() const { return kMultiphase && s.mp.pairwise; }
   PSPH_HD bool shifting() const { return kMultiphase && s.mp.shifting; }
-  PSPH_HD bool laminar() const { return kFixed ? switches_of(T).laminar : s.laminar; }
-  PSPH_HD bool artificial() const { return kFixed ? switches_of(T).artificial : s.artificial; }
-  PSPH_HD bool xsph() const { return kFixed ? switches_of(T).xsph : s.xsph; }
-  PSPH_HD bool molteni() const {
-    return kFixed ? switches_of(T).molteni : s.density_diffusion == DensityDiffusion::molteni;
+  // The flow switches: constants in a sweep built for a fixed set.
+  PSPH_HD FlowSwitches flow() const {
+    if constexpr (kFixed)
+      return switches_of(T).flow;
+    else
+      return flow_switches(s);
   }
-  PSPH_HD PressureForm pressure_form() const { return kFixed ? switches_of(T).pressure : s.pressure_form; }
-  PSPH_HD ContinuityForm continuity_form() const { return kFixed ? switches_of(T).continuity : s.continuity_form; }
   // A fixed set has one phase.
   static PSPH_HD uint32_t phase_of(uint32_t tag) { return kFixed ? 0u : Tag::phase(tag); }
 
@@ -93,9 +92,9 @@ struct PairTerms {
                           Real& drho) const {
     // A wall enters with its prescribed velocity: no penetration, whatever its ghost velocity is.
     const V vj = nb.fluid ? nb.v : s.group[Tag::group(nb.tag)].velocity;
-    drho += continuity_pair(continuity_form(), nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
+    drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
-    if (nb.fluid && molteni() && phase_of(nb.tag) == phase_i) {
+    if (nb.fluid && flow().molteni && phase_of(nb.tag) == phase_i) {
       const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
       drho += density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
     }
@@ -108,17 +107,17 @@ struct PairTerms {
     const PhaseParams<Real>& ph_j = nb.fluid ? s.phase[phase_of(nb.tag)] : ph_i;
     const Real m_j = nb.m, rho_j = nb.rho;
     const V vij = vi - nb.v;  // a wall carries its ghost velocity here
-    Real coef = pressure_pair(pressure_form(), m_j, p_i, nb.p, rho_i, rho_j);
-    if (artificial())
+    Real coef = pressure_pair(flow().pressure, m_j, p_i, nb.p, rho_i, rho_j);
+    if (flow().artificial)
       coef += artificial_viscosity_pair(s.artificial_alpha, k.w.h, m_j, c_i, ph_j.eos.c0, rho_i, rho_j, dot(vij, rij),
                                         r2, k.eta2);
     acc += rij * (coef * k.f);
-    if (laminar()) {
+    if (flow().laminar) {
       Real mu_a = mu_i, mu_b = rho_j * ph_j.nu;
       if (harmonic_viscosity()) mu_a = mu_b = porosph::harmonic_viscosity(mu_a, mu_b);
       acc += vij * laminar_viscosity_pair(m_j, mu_a, mu_b, rho_i, rho_j, r2 * k.f, r2, k.eta2);
     }
-    if (xsph() && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
+    if (flow().xsph && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
     if (pairwise()) {
       const Real s_ij = nb.fluid ? s.mp.s_fluid[phase_i][Tag::phase(nb.tag)] : s.mp.s_wall[phase_i][Tag::group(nb.tag)];
       if (s_ij != Real(0)) acc += rij * pairwise_force_pair(s_ij, r2, Real(0.5) * k.w.inv_h, inv_m_i);

@@ -43,7 +43,7 @@ struct FluidPass {
         p.ad[i] = Lanes4<Real>::template make<D>(acc, drho);  // one 16-byte store
       else
         p.set_acc(i, acc);
-      if (t.xsph()) PV::store(p.xsph, i, xs);
+      if (t.flow().xsph) PV::store(p.xsph, i, xs);
       if (t.shifting())
         PV::store(p.shift, i,
                   sh.velocity(s.mp.shift_a * t.h_i, sqrt_of(norm2(t.vi)), s.mp.shift_surface_threshold,

@@ -20,13 +20,26 @@ enum class TermSet : int {
                   // viscosity; no artificial viscosity, no density diffusion, no XSPH (pore flow)
 };
 
-// What a sweep built for a set knows of the case's switches; with fixed false it reads them from SphParams.
-struct TermSwitches {
-  bool multiphase;  // a multiphase term may be on (then read from SphParams::mp)
-  bool fixed;       // the switches below are the case's
+// The switches of the terms that every case may have (the multiphase ones aside).
+struct FlowSwitches {
   bool laminar, artificial, xsph, molteni;
   PressureForm pressure;
   ContinuityForm continuity;
+  bool operator==(const FlowSwitches&) const = default;
+};
+
+// A case's flow switches, from its SphParams.
+template <int D, class Real>
+PSPH_HD FlowSwitches flow_switches(const SphParams<D, Real>& s) {
+  return {s.laminar,       s.artificial,     s.xsph, s.density_diffusion == DensityDiffusion::molteni,
+          s.pressure_form, s.continuity_form};
+}
+
+// What a sweep built for a set knows of the case's switches.
+struct TermSwitches {
+  bool multiphase;  // a multiphase term may be on (then read from SphParams::mp)
+  bool fixed;       // flow is the case's (else read from SphParams by flow_switches)
+  FlowSwitches flow;
 };
 
 PSPH_HD constexpr TermSwitches switches_of(TermSet t) {
@@ -34,15 +47,15 @@ PSPH_HD constexpr TermSwitches switches_of(TermSet t) {
   constexpr ContinuityForm std_c = ContinuityForm::standard;
   switch (t) {
     case TermSet::free_surface:
-      return {false, true, false, true, false, true, mon, std_c};
+      return {false, true, {false, true, false, true, mon, std_c}};
     case TermSet::viscous:
-      return {false, true, true, false, false, false, mon, std_c};
+      return {false, true, {true, false, false, false, mon, std_c}};
     case TermSet::no_multiphase:
-      return {false, false, false, false, false, false, mon, std_c};
+      return {false, false, {false, false, false, false, mon, std_c}};
     case TermSet::any:
       break;
   }
-  return {true, false, false, false, false, false, mon, std_c};
+  return {true, false, {false, false, false, false, mon, std_c}};
 }
 
 // Whether a case needs the multiphase terms of the fluid sweeps.
@@ -58,13 +71,8 @@ template <int D, class Real>
 TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true) {
   if (has_multiphase_terms(s)) return TermSet::any;
   if (fixed && s.n_phases == 1)
-    for (const TermSet t : {TermSet::free_surface, TermSet::viscous}) {
-      const TermSwitches w = switches_of(t);
-      if (s.laminar == w.laminar && s.artificial == w.artificial && s.xsph == w.xsph &&
-          (s.density_diffusion == DensityDiffusion::molteni) == w.molteni && s.pressure_form == w.pressure &&
-          s.continuity_form == w.continuity)
-        return t;
-    }
+    for (const TermSet t : {TermSet::free_surface, TermSet::viscous})
+      if (flow_switches(s) == switches_of(t).flow) return t;
   return TermSet::no_multiphase;
 }
 

@@ -20,13 +20,14 @@ struct CaseRun {
   std::vector<std::string> overrides;
   int steps;
   double v_max;  // bound of a healthy run's speed
+  TermSet set;   // the fixed set the case takes
 };
 
 // Relative L2 differences of fluid velocity and of density - rho0 after the steps, fixed set against
 // generic sweep.
-void difference(const CaseRun& c, const std::string& device, TermSet expected, double& dv, double& drho) {
+void difference(const CaseRun& c, const std::string& device, double& dv, double& drho) {
   const CaseConfig cfg = read_case(c.dir, c.overrides);
-  ASSERT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics)), expected);
+  ASSERT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics)), c.set);
   const ParticleSet ps = build_particles(cfg);
   ParticleSet out[2];
   for (int k = 0; k < 2; ++k) {
@@ -64,22 +65,25 @@ class TermSets : public OnBackend {};
 TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
   const CaseRun runs[] = {
       // 0.1 s of the collapse (CFL 0.16; free fall from 2 m reaches 6.3 m/s)
-      {source_root() / "bench" / "dambreak2d", {"particles.dp=0.04", "time.dt=1e-4"}, 1000, 6.3},
-      {source_root() / "tutorials" / "poiseuille", {"particles.dp=5e-5", "time.dt=1.5e-5"}, 300, 1e-4},
+      {source_root() / "bench" / "dambreak2d", {"particles.dp=0.04", "time.dt=1e-4"}, 1000, 6.3, TermSet::free_surface},
+      {source_root() / "tutorials" / "poiseuille",
+       {"particles.dp=5e-5", "time.dt=1.5e-5"},
+       300,
+       1e-4,
+       TermSet::viscous},
   };
-  const TermSet sets[] = {TermSet::free_surface, TermSet::viscous};
   // The same operations in the same order on the CPU: equal to round-off. The GPU build (fast math) may
   // contract and round them differently in the two sweeps; a term left out or added moves v and rho by
   // 1e-2 or more of their norm.
   const double tol = device() == "cpu" ? 1e-13 : 1e-5;
-  for (int k = 0; k < 2; ++k) {
+  for (const CaseRun& run : runs) {
     double dv = 0, drho = 0;
-    difference(runs[k], device(), sets[k], dv, drho);
+    difference(run, device(), dv, drho);
     std::printf(
         "    %s: fixed set vs generic sweep after %d steps, relative L2 difference of v %.2e, of rho - rho0 %.2e\n",
-        runs[k].dir.filename().c_str(), runs[k].steps, dv, drho);
-    EXPECT_LE(dv, tol) << runs[k].dir;
-    EXPECT_LE(drho, tol) << runs[k].dir;
+        run.dir.filename().c_str(), run.steps, dv, drho);
+    EXPECT_LE(dv, tol) << run.dir;
+    EXPECT_LE(drho, tol) << run.dir;
   }
 }
 POROSPH_ALL_BACKENDS(TermSets);
