@@ -35,7 +35,8 @@ PSPH_HD Lanes4<float> read_only(const Lanes4<float>* p) {
   return *p;
 #endif
 }
-// (double: the CPU backend only, a plain load)
-PSPH_HD Lanes4<double> read_only(const Lanes4<double>* p) { return *p; }
+// (double: the CPU backend only. The slot itself, not a copy: GCC put a copied slot on the stack and
+// read it back, which lay on the path of every candidate's distance test; 4 % of the 2D sweep.)
+PSPH_HD const Lanes4<double>& read_only(const Lanes4<double>* p) { return *p; }
 
 }  // namespace porosph

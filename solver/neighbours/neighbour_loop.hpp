@@ -255,7 +255,7 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
       g, cell_begin, own_key, ri, support2,
       [&](uint32_t j, const V& shift) {
         if (j == self) return;
-        const Lanes4<Real> xj = read_only(xr + j);
+        const auto& xj = read_only(xr + j);
         V rij;
         for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
         const Real r2 = norm2(rij);

@@ -75,7 +75,7 @@ struct PairTerms {
     Neighbour<D, Real> nb;
     nb.tag = read_only(p.tag + j);
     nb.fluid = Tag::is_fluid(nb.tag);
-    const Lanes4<Real> vp = read_only(p.vp + j);
+    const auto& vp = read_only(p.vp + j);
     nb.v = vp.template head<D>();
     nb.p = vp.c[3];
     nb.m = read_only(p.mass + j);
