@@ -25,11 +25,12 @@ std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads
   if (reach == 0) reach = kReach;
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu (OpenMP, " + std::to_string(exec->threads()) + " threads, double)";
-  // In 2D only corner cells can be skipped (a tenth of the candidates), and the per-row tests cost this
-  // sweep more than that: 3-4 % on each 2D benchmark (bench/RESULTS.md). 3D gains from culling.
-  if (setup.dim == 2) sweep.cull = false;
-  if (setup.dim == 2)
+  if (setup.dim == 2) {
+    // In 2D only corner cells can be skipped (11-17 % of the candidates), and the per-row tests cost this
+    // sweep more than that: 3-4 % on each 2D benchmark (bench/RESULTS.md). 3D gains from culling.
+    sweep.cull = false;
     return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc, reach, false, sweep);
+  }
   if (setup.dim == 3)
     return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc, reach, false, sweep);
   throw std::invalid_argument("dimension must be 2 or 3");
