@@ -47,6 +47,8 @@ struct BackendOptions {
                                // sums; for benchmarks)
   bool generic_terms = false;  // the fluid sweep that reads every term switch from the case, also where
                                // one is built for its terms (the same sums; for benchmarks and tests)
+  bool no_x_order = false;     // cell-relative storage: cells' particles in arrival order, not by x, and
+                               // rows swept whole (the same pairs; for benchmarks)
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);

@@ -26,6 +26,12 @@ struct CellGrid {
   // Skip the adjacent cells that lie wholly beyond a particle's search radius (neighbour_loop.hpp); the
   // same pairs either way.
   bool cull = true;
+  // With cell-relative storage, > 0: the particles of a cell are sorted by x to 1/2^x_bits of the cell
+  // (the sort key's low bits, Stepper::sort_and_permute), so that along an x-row of cells they come in
+  // increasing x to within x_slack and a walk along the row can stop once it is past the particle's reach.
+  int x_bits = 0;
+  Real x_order_scale;    // 2^x_bits / cell_size_r[0]
+  Real x_slack;          // cell_size_r[0] / 2^x_bits
   uint32_t total_cells;  // cells in the grid
 
   PSPH_HD bool periodic(int d) const { return (periodic_mask >> d) & 1u; }
@@ -37,6 +43,13 @@ struct CellGrid {
   PSPH_HD uint32_t key_count() const { return 2u * total_cells + 1u; }
   PSPH_HD uint32_t sort_key(uint32_t cell, bool wall) const { return wall ? cell + total_cells : cell; }
   PSPH_HD uint32_t cell_of_sort_key(uint32_t key) const { return key >= total_cells ? key - total_cells : key; }
+  // The sort key with x_bits of the position along x in its cell below it (x_bits > 0).
+  PSPH_HD uint32_t x_ordered_key(uint32_t key, Real rel_x) const {
+    const Real t = rel_x * x_order_scale;
+    const uint32_t q_max = (1u << x_bits) - 1u;
+    const uint32_t q = t > Real(0) ? (t < static_cast<Real>(q_max) ? static_cast<uint32_t>(t) : q_max) : 0u;  // NaN: 0
+    return key << x_bits | q;
+  }
 
   PSPH_HD uint32_t key_of(const int c[D]) const {
     uint32_t k = static_cast<uint32_t>(c[D - 1]);

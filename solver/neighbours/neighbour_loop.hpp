@@ -75,11 +75,11 @@ PSPH_HD void trim_reachable_x(const CellGrid<D, Real>& g, const Reachable<D, Rea
     --hi;
 }
 
-// Calls row(row_key, cx, shift, lo, hi) for each existing x-row of cells adjacent to the own cell (periodic
-// wrap applied in y and z) that the particle can reach: row_key is the key of the row's cell x = 0, cx the
-// own cell's x, shift holds the row's y (and z) shift, and lo..hi (within -reach..reach) the x-offsets of
-// the row's reachable cells. Scalar cell coordinates (no small arrays indexed in loops) keep everything in
-// registers on the GPU.
+// Calls row(row_key, cx, shift, lo, hi, across2) for each existing x-row of cells adjacent to the own cell
+// (periodic wrap applied in y and z) that the particle can reach: row_key is the key of the row's cell
+// x = 0, cx the own cell's x, shift holds the row's y (and z) shift, lo..hi (within -reach..reach) the
+// x-offsets of the row's reachable cells and across2 the squared y (and z) gap to the row. Scalar cell coordinates (no
+// small arrays indexed in loops) keep everything in registers on the GPU.
 template <int D, class Real, class Row>
 PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key, const Reachable<D, Real>& reach,
                                    Row&& row) {
@@ -114,7 +114,7 @@ PSPH_HD void for_each_adjacent_row(const CellGrid<D, Real>& g, uint32_t own_key,
       shift[1] = cell_shift(g, 1, dy, y - (cy + dy));
       if constexpr (D == 3) shift[D - 1] = cell_shift(g, D - 1, dz, z - (cz + dz));
       row(static_cast<uint32_t>(nx) * (static_cast<uint32_t>(y) + static_cast<uint32_t>(ny) * static_cast<uint32_t>(z)),
-          cx, shift, lo, hi);
+          cx, shift, lo, hi, across2);
     }
   }
 }
@@ -126,7 +126,7 @@ PSPH_HD void for_each_adjacent_cell(const CellGrid<D, Real>& g, uint32_t own_key
                                     Visit&& visit) {
   const int nx = g.ncell[0];
   const bool px = g.periodic(0);
-  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi) {
+  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi, Real) {
     for (int dx = lo; dx <= hi; ++dx) {
       int x = cx + dx;
       if (x < 0 || x >= nx) {
@@ -183,7 +183,7 @@ template <int D, class Real, class Visit>
 PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                        const Reachable<D, Real>& reach, int blocks, Visit&& visit) {
   const uint32_t T = g.total_cells;
-  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi) {
+  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi, Real) {
     for_each_x_run(g, cx, lo, hi, [&](int xa, int xb, int dxa) {
       for (int block = 0; block < blocks; ++block) {
         const uint32_t k0 = row + static_cast<uint32_t>(xa) + static_cast<uint32_t>(block) * T;
@@ -243,6 +243,83 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
   });
 }
 
+// With the particles of each cell in x order (CellGrid::x_bits): the candidates of every x-row that the
+// particle at rel can reach within sqrt(radius2), walked from its own column outwards, as visit(j, xj,
+// shift), xj being j's position slot. Along a row the particles come in increasing x (to within
+// x_slack), so each walk stops at the first one beyond the row's reach along x,
+//   sqrt(radius2 - across2) + x_slack,
+// where cells of a whole reach each hold particles up to a cell width short of it: in 3D a quarter
+// fewer candidates than the row sweep with cells of half a support (bench/RESULTS.md). The forward walk
+// covers the own cell and those after it, the backward walk the cells before it, each through the
+// periodic wrap in x where there is one.
+template <int D, class Real, class Visit>
+PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
+                                          const Lanes4<Real>* xr, const Vec<Real, D>& rel, Real radius2, int blocks,
+                                          Visit&& visit) {
+  const Real limit2 = Reachable<D, Real>::limit_for(radius2);
+  const Reachable<D, Real> reach{rel, g.cull ? limit2 : Real(-1)};
+  const uint32_t T = g.total_cells;
+  const int nx = g.ncell[0];
+  const bool px = g.periodic(0);
+  for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi, Real across2) {
+    const Real along2 = limit2 - across2;
+    const Real along = (along2 > Real(0) ? sqrt_of(along2) : Real(0)) + g.x_slack;
+    for (int block = 0; block < blocks; ++block) {
+      const uint32_t base = row + static_cast<uint32_t>(block) * T;
+      // Particles j .. end - 1, j in cell key k (dx cells from cx), the keys after k consecutive; false
+      // once one lies beyond reach.
+      const auto forward = [&](uint32_t k, uint32_t j, uint32_t end, int dx) {
+        if (j >= end) return true;
+        uint32_t bound = read_only(cell_begin + k + 1);
+        shift[0] = cell_shift(g, 0, dx, 0);
+        for (; j < end; ++j) {
+          while (j >= bound) {  // into the next non-empty cell
+            ++dx, ++k;
+            shift[0] = cell_shift(g, 0, dx, 0);
+            bound = read_only(cell_begin + k + 1);
+          }
+          const auto& xj = read_only(xr + j);
+          if (rel[0] - xj.c[0] + shift[0] < -along) return false;
+          visit(j, xj, shift);
+        }
+        return true;
+      };
+      // Particles j - 1 down to begin, j - 1 in cell key k (dx cells from cx), the keys before k consecutive.
+      const auto backward = [&](uint32_t k, uint32_t j, uint32_t begin, int dx) {
+        if (j <= begin) return true;
+        uint32_t bound = read_only(cell_begin + k);
+        shift[0] = cell_shift(g, 0, dx, 0);
+        while (j > begin) {
+          --j;
+          while (j < bound) {  // into the previous non-empty cell
+            --dx, --k;
+            shift[0] = cell_shift(g, 0, dx, 0);
+            bound = read_only(cell_begin + k);
+          }
+          const auto& xj = read_only(xr + j);
+          if (rel[0] - xj.c[0] + shift[0] > along) return false;
+          visit(j, xj, shift);
+        }
+        return true;
+      };
+      // The row's cells within the grid, split at the own column: an empty row costs three loads.
+      const uint32_t xlo = static_cast<uint32_t>(cx + lo > 0 ? cx + lo : 0);
+      const uint32_t xhi = static_cast<uint32_t>(cx + hi < nx ? cx + hi : nx - 1);
+      const uint32_t first = read_only(cell_begin + base + xlo), last = read_only(cell_begin + base + xhi + 1);
+      if (first == last && !px) continue;
+      const uint32_t own = read_only(cell_begin + base + static_cast<uint32_t>(cx));
+      // forward: cx .. cx + hi, past the end into cells 0.. in a periodic x
+      if (forward(base + static_cast<uint32_t>(cx), own, last, 0) && px && cx + hi >= nx)
+        forward(base, read_only(cell_begin + base),
+                read_only(cell_begin + base + static_cast<uint32_t>(cx + hi - nx) + 1), nx - cx);
+      // backward: cx - 1 .. cx + lo, past the start into cells ..nx - 1 in a periodic x
+      if (backward(base + static_cast<uint32_t>(cx) - 1u, own, first, -1) && px && cx + lo < 0)
+        backward(base + static_cast<uint32_t>(nx) - 1u, read_only(cell_begin + base + static_cast<uint32_t>(nx)),
+                 read_only(cell_begin + base + static_cast<uint32_t>(cx + lo + nx)), -cx - 1);
+    }
+  });
+}
+
 // Every j != self with |r_ij|^2 < support2, as visit(j, r_ij, r2, rho_j): the neighbour's position
 // slot (ParticleView::xr) carries its density, which every sweep needs, in the same load. (Compacting the
 // candidates into a branch-free batch first was tried on the CPU and was 10 % slower on the 2D dam break.)
@@ -251,16 +328,20 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
                                        const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, uint32_t self,
                                        Visit&& visit, Candidates which = Candidates::fluid_and_walls) {
   using V = Vec<Real, D>;
+  const auto candidate = [&](uint32_t j, const Lanes4<Real>& xj, const V& shift) {
+    if (j == self) return;
+    V rij;
+    for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
+    const Real r2 = norm2(rij);
+    if (r2 < support2) visit(j, rij, r2, xj.c[3]);
+  };
+  if (g.x_bits > 0 && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
+    for_each_x_ordered_candidate(g, cell_begin, g.cell_of_sort_key(own_key), xr, ri, support2, static_cast<int>(which),
+                                 candidate);
+    return;
+  }
   for_each_neighbour(
-      g, cell_begin, own_key, ri, support2,
-      [&](uint32_t j, const V& shift) {
-        if (j == self) return;
-        const auto& xj = read_only(xr + j);
-        V rij;
-        for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
-        const Real r2 = norm2(rij);
-        if (r2 < support2) visit(j, rij, r2, xj.c[3]);
-      },
+      g, cell_begin, own_key, ri, support2, [&](uint32_t j, const V& shift) { candidate(j, read_only(xr + j), shift); },
       which);
 }
 

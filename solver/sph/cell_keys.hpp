@@ -80,4 +80,13 @@ struct CellKeyFunctor {
   }
 };
 
+// Before the sort (CellGrid::x_bits > 0): each key gains its particle's place along x in its cell below
+// it, which the sort orders by and then drops (sort_cells' sub_bits).
+template <int D, class Real>
+struct XOrderKeyFunctor {
+  ParticleView<D, Real> p;
+
+  PSPH_HD void operator()(uint32_t i) const { p.key[i] = p.grid.x_ordered_key(p.key[i], p.xr[i].c[0]); }
+};
+
 }  // namespace porosph

@@ -1,6 +1,8 @@
 #pragma once
 // PhysicsSetup -> the POD structs that functors carry (host only).
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -83,6 +85,13 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
   }
   if (total > 2.0e9) throw std::invalid_argument("the domain holds too many cells (" + std::to_string(total) + ")");
   g.total_cells = static_cast<uint32_t>(total);
+  // The order along x takes the sort key's spare bits, at most 8 (1/256 of a cell); with fewer than 3 the
+  // slack would eat most of what the ordered walk saves.
+  int key_bits = 1;
+  while (key_bits < 32 && (uint64_t{1} << key_bits) < g.key_count()) ++key_bits;
+  g.x_bits = cell_relative && sweep.x_order && key_bits <= 29 ? std::min(8, 32 - key_bits) : 0;
+  g.x_order_scale = static_cast<Real>(std::ldexp(1.0, g.x_bits) / g.cell_size[0]);
+  g.x_slack = static_cast<Real>(std::ldexp(g.cell_size[0], -g.x_bits));
   return g;
 }
 

@@ -322,7 +322,9 @@ class Stepper {
   void sort_and_permute() {
     static_assert(sizeof(L4) >= 2 * sizeof(uint32_t) && sizeof(L4) >= sizeof(double), "scratch too small");
     uint32_t* words = reinterpret_cast<uint32_t*>(ad_.data());
-    exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_begin_.data(), words, words + n_);
+    if (grid_.x_bits) exec_.for_each(n_, XOrderKeyFunctor<D, Real>{view()});
+    exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_begin_.data(), words, words + n_,
+                     grid_.x_bits);
     for (int d = 0; d < D; ++d)
       if (!grid_.cell_relative) permute(pos_[d]);
     permute(xr_);

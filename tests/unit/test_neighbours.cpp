@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -18,9 +19,9 @@ namespace {
 
 template <int D>
 void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative,
-                               bool row_sweep) {
+                               bool row_sweep, bool x_order = false) {
   SCOPED_TRACE("reach " + std::to_string(reach) + (cell_relative ? ", cell-relative" : ", origin-relative") +
-               (row_sweep ? ", by rows" : ", cell by cell"));
+               (row_sweep ? ", by rows" : ", cell by cell") + (x_order ? ", in x order" : ""));
   PhysicsSetup s;
   s.dim = D;
   s.dp = 0.01;
@@ -31,7 +32,8 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     s.domain_max[d] = hi[d];
     s.periodic[d] = periodic[d];
   }
-  const auto grid = make_grid<D, double>(s, reach, cell_relative, SweepOptions{row_sweep, true});
+  const auto grid = make_grid<D, double>(s, reach, cell_relative, SweepOptions{row_sweep, true, true, x_order});
+  ASSERT_EQ(grid.x_bits > 0, x_order && cell_relative);
   std::mt19937 rng(seed);
   std::vector<double> pos[D];
   std::vector<Lanes4<double>> xr(n);
@@ -87,7 +89,9 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     exec.for_each(n, CellKeyFunctor<D, double>{v});
   }
   for (uint32_t i = 0; i < n; ++i) ASSERT_LT(key[i], grid.lost_key()) << "particle " << i << " lost";
-  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), begin.data(), nullptr, nullptr);
+  if (grid.x_bits)
+    for (uint32_t i = 0; i < n; ++i) key[i] = grid.x_ordered_key(key[i], xr[i].c[0]);
+  exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), begin.data(), nullptr, nullptr, grid.x_bits);
   ASSERT_EQ(begin[grid.key_count()], n);
   ASSERT_TRUE(std::is_sorted(key.begin(), key.end()));
   // reorder positions like the stepper does
@@ -106,11 +110,16 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     for (uint32_t i = 0; i < n; ++i) t[i] = tag[perm[i]];
     tag = t;
   }
-  // fluid first, then walls
-  for (uint32_t i = 1; i < n; ++i) ASSERT_FALSE(Tag::is_wall(tag[i - 1]) && Tag::is_fluid(tag[i]));
+  // fluid first, then walls; in x order within each cell, to within the quantisation of the sort key
+  for (uint32_t i = 1; i < n; ++i) {
+    ASSERT_FALSE(Tag::is_wall(tag[i - 1]) && Tag::is_fluid(tag[i]));
+    if (grid.x_bits && key[i] == key[i - 1]) {
+      ASSERT_GE(xr[i].c[0], xr[i - 1].c[0] - grid.x_slack) << "particle " << i;
+    }
+  }
 
   const double support2 = 4 * s.h * s.h;
-  size_t pairs = 0, candidates_all = 0, candidates_reachable = 0;
+  size_t pairs = 0, candidates_all = 0, candidates_reachable = 0, candidates_ordered = 0, candidates_rows = 0;
   for (uint32_t i = 0; i < n; ++i) {
     std::set<uint32_t> brute;
     for (uint32_t j = 0; j < n; ++j) {
@@ -136,6 +145,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
             grid, begin.data(), key[i], rel, radius2,
             [&](uint32_t j, const Vec<double, D>& shift) {
               (radius2 < 0 ? candidates_all : candidates_reachable) += 1;
+              if (radius2 >= 0 && which == Candidates::fluid_and_walls) ++candidates_rows;
               if (j == i) return;
               double r2 = 0;
               for (int d = 0; d < D; ++d) {
@@ -153,12 +163,41 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
         EXPECT_EQ(found, expected) << "particle " << i << (which == Candidates::fluid_only ? ", fluid only" : "")
                                    << (radius2 < 0 ? ", all adjacent cells" : ", reachable cells");
       }
+    // the walk in x order and the pair loop that uses it
+    for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
+      if (!grid.x_bits) break;
+      std::set<uint32_t> expected, walked, within;
+      for (uint32_t j : brute)
+        if (which == Candidates::fluid_and_walls || Tag::is_fluid(tag[j])) expected.insert(j);
+      Vec<double, D> rel;
+      for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
+      for_each_x_ordered_candidate(grid, begin.data(), grid.cell_of_sort_key(key[i]), xr.data(), rel, support2,
+                                   static_cast<int>(which),
+                                   [&](uint32_t j, const Lanes4<double>& xj, const Vec<double, D>& shift) {
+                                     if (which == Candidates::fluid_and_walls) ++candidates_ordered;
+                                     double r2 = 0;
+                                     for (int d = 0; d < D; ++d)
+                                       r2 += (rel[d] - xj.c[d] + shift[d]) * (rel[d] - xj.c[d] + shift[d]);
+                                     if (j != i && r2 < support2) {
+                                       EXPECT_TRUE(walked.insert(j).second) << "neighbour " << j << " twice";
+                                     }
+                                   });
+      for_each_neighbour_within(
+          grid, begin.data(), key[i], xr.data(), rel, support2, i,
+          [&](uint32_t j, const Vec<double, D>&, double, double) { within.insert(j); }, which);
+      EXPECT_EQ(walked, expected) << "particle " << i << ", walk in x order";
+      EXPECT_EQ(within, expected) << "particle " << i << ", pair loop in x order";
+    }
     pairs += brute.size();
   }
   EXPECT_GT(pairs, n) << "the test should exercise many pairs";
   // The candidates in cells beyond reach are skipped: in 3D a quarter (reach 1) to a third (reach 2) of
   // them, in 2D a tenth (the corner cells only).
   EXPECT_LT(static_cast<double>(candidates_reachable), (D == 3 ? 0.85 : 0.95) * static_cast<double>(candidates_all));
+  if (grid.x_bits) {
+    std::printf("reach %d: %zu candidates in reachable cells, %zu in x order\n", reach, candidates_rows,
+                candidates_ordered);
+  }
 }
 
 // Every sweep: cells of one or half a support; positions relative to their cell (the GPU's storage), swept
@@ -167,6 +206,7 @@ template <int D>
 void check_all_sweeps(const bool periodic[3], uint32_t n, unsigned seed) {
   for (int reach : {1, 2, 3}) {
     check_against_brute_force<D>(periodic, n, seed, reach, true, true);
+    check_against_brute_force<D>(periodic, n, seed, reach, true, true, true);
     check_against_brute_force<D>(periodic, n, seed, reach, true, false);
     check_against_brute_force<D>(periodic, n, seed, reach, false, true);
   }

@@ -63,12 +63,25 @@ class OmpExec {
   // the particle now at i, and key k is [cell_begin[k], cell_begin[k + 1]) (nkeys + 1 entries). (The
   // scratch words the GPU sort needs are not used here.)
   void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_begin,
-                  uint32_t* /*scratch_keys*/, uint32_t* /*scratch_values*/) {
+                  uint32_t* /*scratch_keys*/, uint32_t* /*scratch_values*/, int sub_bits = 0) {
+    // Keys with sub_bits of order below them: a stable counting sort by those bits first (least
+    // significant digit first), then the one by key takes its order over.
+    if (sub_bits) {
+      const uint32_t mask = (1u << sub_bits) - 1u;
+      count_.assign(mask + 2, 0u);
+      for (uint32_t i = 0; i < n; ++i) ++count_[(keys[i] & mask) + 1];
+      for (uint32_t b = 0; b <= mask; ++b) count_[b + 1] += count_[b];
+      order_.resize(n);
+      for (uint32_t i = 0; i < n; ++i) order_[count_[keys[i] & mask]++] = i;
+    }
     count_.assign(nkeys + 1, 0u);
-    for (uint32_t i = 0; i < n; ++i) ++count_[keys[i] + 1];
+    for (uint32_t i = 0; i < n; ++i) ++count_[(keys[i] >> sub_bits) + 1];
     for (uint32_t k = 0; k < nkeys; ++k) count_[k + 1] += count_[k];
     std::memcpy(cell_begin, count_.data(), (nkeys + 1) * sizeof(uint32_t));
-    for (uint32_t i = 0; i < n; ++i) perm[count_[keys[i]]++] = i;
+    for (uint32_t o = 0; o < n; ++o) {
+      const uint32_t i = sub_bits ? order_[o] : o;
+      perm[count_[keys[i] >> sub_bits]++] = i;
+    }
     for (uint32_t k = 0; k < nkeys; ++k)
       for (uint32_t i = cell_begin[k]; i < cell_begin[k + 1]; ++i) keys[i] = k;
   }
@@ -87,7 +100,7 @@ class OmpExec {
 
  private:
   int threads_;
-  std::vector<uint32_t> count_;
+  std::vector<uint32_t> count_, order_;
   size_t bytes_ = 0;
 };
 

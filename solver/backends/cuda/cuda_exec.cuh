@@ -79,6 +79,11 @@ __global__ void gather_kernel(T* __restrict__ dst, const T* __restrict__ src, co
   if (i < n) dst[i] = src[perm[i]];
 }
 
+__global__ inline void shift_right_kernel(uint32_t* dst, const uint32_t* src, uint32_t n, int bits) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < n) dst[i] = src[i] >> bits;
+}
+
 __global__ inline void iota_kernel(uint32_t* p, uint32_t n) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) p[i] = i;
@@ -171,14 +176,16 @@ class CudaExec {
 
   // CUB radix sort of (key, index) pairs in double-buffer mode, whose own scratch is tiny; only the bits
   // that cell keys use are sorted. The alternate keys and values are the caller's scratch (2 n words it
-  // does not need across the call). Then key k's range starts at the first sorted key >= k (a vectorised
-  // binary search, Thrust's lower_bound), for k = 0 .. nkeys: nkeys + 1 entries, the last one n.
+  // does not need across the call). Keys may carry sub_bits of order within their key below it: they
+  // are sorted with them and then shifted off. Then key k's range starts at the first sorted key >= k (a
+  // vectorised binary search, Thrust's lower_bound), for k = 0 .. nkeys: nkeys + 1 entries, the last one n.
   void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_begin,
-                  uint32_t* scratch_keys, uint32_t* scratch_values) {
+                  uint32_t* scratch_keys, uint32_t* scratch_values, int sub_bits = 0) {
     iota_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(perm, n);
     check_launch("iota");
     int end_bit = 1;
     while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
+    end_bit += sub_bits;
     cub::DoubleBuffer<uint32_t> k(keys, scratch_keys), v(perm, scratch_values);
     size_t temp = 0;
     cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, k, v, n, 0, end_bit, stream_), "SortPairs size");
@@ -187,8 +194,12 @@ class CudaExec {
       sort_temp_bytes_ = temp;
     }
     cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, k, v, n, 0, end_bit, stream_), "SortPairs");
-    if (k.Current() != keys)
+    if (sub_bits) {
+      shift_right_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(keys, k.Current(), n, sub_bits);
+      check_launch("key shift");
+    } else if (k.Current() != keys) {
       cuda_check(cudaMemcpyAsync(keys, k.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "keys");
+    }
     if (v.Current() != perm)
       cuda_check(cudaMemcpyAsync(perm, v.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "perm");
     thrust::lower_bound(thrust::cuda::par_nosync.on(stream_), thrust::device_pointer_cast(keys),
