@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   CLI::App app{"porosph-bench: particle-steps per second of a case"};
   std::string case_dir, device = "cpu";
   int threads = 0, steps = 200, warmup = 20, reach = 0;
-  bool cell_by_cell = false, no_cull = false, generic_terms = false, no_x_order = false;
+  bool cell_by_cell = false, no_cull = false, generic_terms = false;
   std::vector<std::string> overrides;
   app.add_option("CASE", case_dir, "case directory or case.toml")->required();
   app.add_option("--device", device, "cpu or cuda")->check(CLI::IsMember({"cpu", "cuda", "cpu-float"}));
@@ -29,9 +29,14 @@ int main(int argc, char** argv) {
   app.add_flag("--generic-terms", generic_terms,
                "the fluid sweep that reads every term switch from the case, also where one is built for its terms "
                "(the same sums)");
-  app.add_flag("--no-x-order", no_x_order,
-               "cuda, cpu-float: keep each cell's particles in arrival order and sweep rows whole, instead of "
-               "ordering them by x and stopping each row walk past the particle's reach (the same pairs)");
+  bool x_order = SweepOptions{}.x_order;
+  app.add_flag("--x-order,!--no-x-order", x_order,
+               "cuda, cpu-float: order each cell's particles by x and stop each row walk past the particle's reach "
+               "(--no-x-order: arrival order, rows swept whole; the same pairs)");
+  bool row_masks = false;
+  app.add_flag("--row-masks", row_masks,
+               "cuda, cpu-float: test each row's candidates 32 at a time into a bit mask before summing their pairs "
+               "(the same sums)");
   app.add_option("--set", overrides, "override a case value (section.key=value)")
       ->type_size(1)
       ->expected(1)
@@ -41,8 +46,8 @@ int main(int argc, char** argv) {
   try {
     const CaseConfig cfg = read_case(case_dir, overrides);
     const ParticleSet ps = build_particles(cfg);
-    auto backend = make_backend(
-        cfg.physics, BackendOptions{device, threads, 0, reach, cell_by_cell, no_cull, generic_terms, no_x_order});
+    auto backend = make_backend(cfg.physics, BackendOptions{device, threads, 0, reach, cell_by_cell, no_cull,
+                                                            generic_terms, !x_order, row_masks});
     backend->upload(ps);
     const PhysicsSetup& ph = cfg.physics;
     // a fixed step from the initial state keeps runs comparable

@@ -49,6 +49,8 @@ struct BackendOptions {
                                // one is built for its terms (the same sums; for benchmarks and tests)
   bool no_x_order = false;     // cell-relative storage: cells' particles in arrival order, not by x, and
                                // rows swept whole (the same pairs; for benchmarks)
+  bool row_masks = false;      // cell-relative storage: test a row's candidates into a bit mask before
+                               // summing their pairs (the same sums; for benchmarks and tests)
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);

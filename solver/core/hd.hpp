@@ -61,6 +61,15 @@ PSPH_HD T read_only(const T* p) {
 #endif
 }
 
+// The index of the lowest set bit of a non-zero word.
+PSPH_HD int lowest_bit(uint32_t m) {
+#if PSPH_DEVICE_CODE
+  return __ffs(static_cast<int>(m)) - 1;
+#else
+  return __builtin_ctz(m);
+#endif
+}
+
 // sqrt/pow that pick the float or double device intrinsic by argument type.
 PSPH_HD float sqrt_of(float x) { return sqrtf(x); }
 PSPH_HD double sqrt_of(double x) { return sqrt(x); }

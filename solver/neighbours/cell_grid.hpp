@@ -30,6 +30,9 @@ struct CellGrid {
   // (the sort key's low bits, Stepper::sort_and_permute), so that along an x-row of cells they come in
   // increasing x to within x_slack and a walk along the row can stop once it is past the particle's reach.
   int x_bits = 0;
+  // With cell-relative storage, swept by rows: test 32 candidates of a row into a bit mask before summing
+  // any (neighbour_loop.hpp); the same pairs in the same order.
+  bool row_masks = false;
   Real x_order_scale;    // 2^x_bits / cell_size_r[0]
   Real x_slack;          // cell_size_r[0] / 2^x_bits
   uint32_t total_cells;  // cells in the grid

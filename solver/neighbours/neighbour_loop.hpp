@@ -249,7 +249,7 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
 // x_slack), so each walk stops at the first one beyond the row's reach along x,
 //   sqrt(radius2 - across2) + x_slack,
 // where cells of a whole reach each hold particles up to a cell width short of it: in 3D a quarter
-// fewer candidates than the row sweep with cells of half a support (bench/RESULTS.md). The forward walk
+// fewer candidates than the row sweep with cells of half a support (bench/README.md). The forward walk
 // covers the own cell and those after it, the backward walk the cells before it, each through the
 // periodic wrap in x where there is one.
 template <int D, class Real, class Visit>
@@ -320,6 +320,88 @@ PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint
   });
 }
 
+// The x-ordered walk is in the GPU's sweeps only in a build that asks for it (CMake option
+// POROSPH_GPU_X_ORDER_SWEEP): behind a runtime switch alone, its code changed the register allocation of
+// the default sweep (24-32 bytes of spills in the 3D Verlet sweep instead of none). Untimed on a GPU so
+// far; a model of lockstep warps on a lattice (bench/warp_model.py) predicts 1 %: 8 % fewer candidate
+// iterations per warp, but as many with at least one accepted pair, which is what a warp pays for.
+#if defined(POROSPH_GPU_X_ORDER_SWEEP) || !PSPH_DEVICE_CODE
+inline constexpr bool kXOrderSweepCompiled = true;
+#else
+inline constexpr bool kXOrderSweepCompiled = false;
+#endif
+// The same for the row masks (POROSPH_GPU_ROW_MASK_SWEEP), untimed on a GPU too.
+#if defined(POROSPH_GPU_ROW_MASK_SWEEP) || !PSPH_DEVICE_CODE
+inline constexpr bool kRowMaskSweepCompiled = true;
+#else
+inline constexpr bool kRowMaskSweepCompiled = false;
+#endif
+
+// The walk through the cells of one run of a row (consecutive keys from k0, the first dxa cells from the
+// own cell's column): dx is the cell that holds the current index, bound the end of that cell.
+struct RunCursor {
+  const uint32_t* cell_end;  // cell_begin + k0 + 1, so that cell_end[dx - dxa] ends cell dx
+  int dxa, dx;
+  uint32_t bound;
+
+  // Moves to the cell that holds j (not before the current one); true if it moved.
+  PSPH_HD bool to(uint32_t j) {
+    const bool moved = j >= bound;
+    while (j >= bound) bound = read_only(cell_end + (++dx - dxa));
+    return moved;
+  }
+};
+
+// The pairs of for_each_neighbour_within in the same order (the same sums, bit for bit), tested 32
+// candidates of a row at a time into a bit mask before any pair is summed (CellGrid::row_masks,
+// cell-relative storage). A warp runs the sums of a chunk as often as its thread with the most accepted
+// pairs needs, not once for each candidate that any thread accepts: in a model of lockstep warps on a
+// lattice (bench/warp_model.py; 3D, cells of half a support) 284 sums per warp instead of 409, for 174
+// accepted pairs per thread. The sums reload the neighbour's slot (an L1 hit) rather than keep 32 of them.
+template <int D, class Real, class Visit>
+PSPH_HD void for_each_neighbour_within_by_masks(const CellGrid<D, Real>& g, const uint32_t* cell_begin,
+                                                uint32_t own_sort_key, const Lanes4<Real>* xr, const Vec<Real, D>& ri,
+                                                Real support2, uint32_t self, Visit&& visit, Candidates which) {
+  using V = Vec<Real, D>;
+  const int blocks = static_cast<int>(which);
+  const Reachable<D, Real> reach{ri, g.cull ? Reachable<D, Real>::limit_for(support2) : Real(-1)};
+  const uint32_t T = g.total_cells;
+  const auto pair_vector = [&](uint32_t j, const V& shift, Lanes4<Real>& xj) {
+    xj = read_only(xr + j);
+    V rij;
+    for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
+    return rij;
+  };
+  const auto run = [&](uint32_t row, V shift, int xa, int xb, int dxa) {
+    for (int block = 0; block < blocks; ++block) {
+      const uint32_t k0 = row + static_cast<uint32_t>(xa) + static_cast<uint32_t>(block) * T;
+      const uint32_t end = read_only(cell_begin + k0 + static_cast<uint32_t>(xb - xa) + 1);
+      RunCursor tests{cell_begin + k0 + 1, dxa, dxa, read_only(cell_begin + k0 + 1)}, sums = tests;
+      for (uint32_t j0 = read_only(cell_begin + k0); j0 < end; j0 += 32u) {
+        const uint32_t n = end - j0 < 32u ? end - j0 : 32u;
+        uint32_t mask = 0;
+        Lanes4<Real> xj;
+        shift[0] = cell_shift(g, 0, tests.dx, 0);
+        for (uint32_t b = 0; b < n; ++b) {
+          if (tests.to(j0 + b)) shift[0] = cell_shift(g, 0, tests.dx, 0);
+          if (norm2(pair_vector(j0 + b, shift, xj)) < support2 && j0 + b != self) mask |= 1u << b;
+        }
+        shift[0] = cell_shift(g, 0, sums.dx, 0);
+        for (; mask; mask &= mask - 1u) {
+          const uint32_t j = j0 + static_cast<uint32_t>(lowest_bit(mask));
+          if (sums.to(j)) shift[0] = cell_shift(g, 0, sums.dx, 0);
+          const V rij = pair_vector(j, shift, xj);
+          visit(j, rij, norm2(rij), xj.c[3]);
+        }
+      }
+    }
+  };
+  const auto row = [&](uint32_t row_key, int cx, const V& shift, int lo, int hi, Real) {
+    for_each_x_run(g, cx, lo, hi, [&](int xa, int xb, int dxa) { run(row_key, shift, xa, xb, dxa); });
+  };
+  for_each_adjacent_row(g, g.cell_of_sort_key(own_sort_key), reach, row);
+}
+
 // Every j != self with |r_ij|^2 < support2, as visit(j, r_ij, r2, rho_j): the neighbour's position
 // slot (ParticleView::xr) carries its density, which every sweep needs, in the same load. (Compacting the
 // candidates into a branch-free batch first was tried on the CPU and was 10 % slower on the 2D dam break.)
@@ -335,10 +417,18 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
     const Real r2 = norm2(rij);
     if (r2 < support2) visit(j, rij, r2, xj.c[3]);
   };
-  if (g.x_bits > 0 && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
-    for_each_x_ordered_candidate(g, cell_begin, g.cell_of_sort_key(own_key), xr, ri, support2, static_cast<int>(which),
-                                 candidate);
-    return;
+  if constexpr (kRowMaskSweepCompiled) {
+    if (g.row_masks && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
+      for_each_neighbour_within_by_masks(g, cell_begin, own_key, xr, ri, support2, self, visit, which);
+      return;
+    }
+  }
+  if constexpr (kXOrderSweepCompiled) {
+    if (g.x_bits > 0 && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
+      for_each_x_ordered_candidate(g, cell_begin, g.cell_of_sort_key(own_key), xr, ri, support2,
+                                   static_cast<int>(which), candidate);
+      return;
+    }
   }
   for_each_neighbour(
       g, cell_begin, own_key, ri, support2, [&](uint32_t j, const V& shift) { candidate(j, read_only(xr + j), shift); },

@@ -9,8 +9,11 @@ struct SweepOptions {
   bool cull = true;         // skip the adjacent cells that lie wholly beyond a particle's search radius
   bool fixed_terms = true;  // the sweep built for the case's terms where one is (sph/term_set.hpp)
   // cell-relative storage: particles ordered by x within their cell, so that a row walk stops where the
-  // particle's reach along x ends (neighbour_loop.hpp)
-  bool x_order = true;
+  // particle's reach along x ends (neighbour_loop.hpp; CUDA: only in a build with POROSPH_GPU_X_ORDER_SWEEP)
+  bool x_order = false;
+  // cell-relative storage: a row's candidates tested 32 at a time into a bit mask before their pairs are
+  // summed (neighbour_loop.hpp; CUDA: only in a build with POROSPH_GPU_ROW_MASK_SWEEP)
+  bool row_masks = false;
 };
 
 }  // namespace porosph

@@ -57,6 +57,7 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
   g.reach = reach;
   g.row_sweep = sweep.by_rows;
   g.cull = sweep.cull;
+  g.row_masks = cell_relative && sweep.row_masks;
   g.cell_relative = cell_relative;
   const double support = s.support() / reach;
   double total = 1;

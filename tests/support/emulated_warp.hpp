@@ -41,6 +41,7 @@ inline float __uint_as_float(uint32_t u) {
   return f;
 }
 inline int __popc(unsigned m) { return __builtin_popcount(m); }
+inline int __ffs(int m) { return __builtin_ffs(m); }
 
 namespace emulated {
 

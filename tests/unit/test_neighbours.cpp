@@ -119,7 +119,8 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   }
 
   const double support2 = 4 * s.h * s.h;
-  size_t pairs = 0, candidates_all = 0, candidates_reachable = 0, candidates_ordered = 0, candidates_rows = 0;
+  size_t pairs = 0, candidates_all = 0, candidates_reachable = 0, candidates_ordered = 0, candidates_rows = 0,
+         masked_pairs = 0;
   for (uint32_t i = 0; i < n; ++i) {
     std::set<uint32_t> brute;
     for (uint32_t j = 0; j < n; ++j) {
@@ -188,7 +189,30 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       EXPECT_EQ(walked, expected) << "particle " << i << ", walk in x order";
       EXPECT_EQ(within, expected) << "particle " << i << ", pair loop in x order";
     }
+    // the row masks: the pairs of the plain loop, in its order, with the same r_ij
+    if (cell_relative && row_sweep && !grid.x_bits) {
+      auto masked = grid;
+      masked.row_masks = true;
+      Vec<double, D> rel;
+      for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
+      for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
+        std::vector<std::pair<uint32_t, double>> plain, by_masks;
+        for_each_neighbour_within(
+            grid, begin.data(), key[i], xr.data(), rel, support2, i,
+            [&](uint32_t j, const Vec<double, D>& rij, double r2, double) { plain.emplace_back(j, r2 + rij[0]); },
+            which);
+        for_each_neighbour_within(
+            masked, begin.data(), key[i], xr.data(), rel, support2, i,
+            [&](uint32_t j, const Vec<double, D>& rij, double r2, double) { by_masks.emplace_back(j, r2 + rij[0]); },
+            which);
+        EXPECT_EQ(by_masks, plain) << "particle " << i << ", row masks";
+        if (which == Candidates::fluid_and_walls) masked_pairs += by_masks.size();
+      }
+    }
     pairs += brute.size();
+  }
+  if (cell_relative && row_sweep && !grid.x_bits) {
+    EXPECT_GT(masked_pairs, n) << "the row masks were not exercised";
   }
   EXPECT_GT(pairs, n) << "the test should exercise many pairs";
   // The candidates in cells beyond reach are skipped: in 3D a quarter (reach 1) to a third (reach 2) of

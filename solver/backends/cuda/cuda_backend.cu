@@ -37,6 +37,12 @@ constexpr int kCudaReach = 2;
 
 std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, SweepOptions sweep) {
   if (reach == 0) reach = kCudaReach;
+#ifndef POROSPH_GPU_X_ORDER_SWEEP
+  sweep.x_order = false;  // the sweeps of this build walk whole rows (neighbours/neighbour_loop.hpp)
+#endif
+#ifndef POROSPH_GPU_ROW_MASK_SWEEP
+  sweep.row_masks = false;  // nor do they test rows into masks
+#endif
   auto exec = std::make_unique<CudaExec>(gpu);
   cudaDeviceProp prop{};
   cuda_check(cudaGetDeviceProperties(&prop, gpu), "cudaGetDeviceProperties");

@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""What a warp of 32 lockstep threads executes in the 3D fluid sweep, for three candidate loops.
+
+A model, not a benchmark: it decides which sweep variants are worth a GPU's time (bench/README.md).
+Particles on a jittered cubic lattice (dp = 1, h = sqrt(3) dp, cells of half a support, as the 3D dam
+break), sorted by cell as the CUDA backend sorts them; a warp is 32 consecutive interior particles. In
+one row of adjacent cells the threads of a warp run the candidate loop together: it takes as many
+iterations as its longest thread, and an iteration runs the pair sums whenever at least one thread
+accepts its candidate. Counted per warp:
+  plain      the row sweep of neighbours/neighbour_loop.hpp (every candidate of the row's cells);
+  x-order    the x-ordered walk (--x-order): forward and backward from the own column, each stopping
+             at the first candidate past the row's reach along x;
+  row masks  (--row-masks): the row's candidates tested 32 at a time into a mask, then one sum per set
+             bit, as many as the thread with the most;
+  one by one each thread searching on to its next accepted candidate before each sum (what batching
+             pairs one at a time would cost: the warp waits for its longest search).
+Run with Debian's python3 (numpy): /usr/bin/python3 bench/warp_model.py
+"""
+import math
+
+import numpy as np
+
+DP = 1.0
+H = math.sqrt(3.0) * DP
+SUPPORT = 2.0 * H
+REACH = 2
+CELL = SUPPORT / REACH
+LIMIT2 = SUPPORT * SUPPORT * (1.0 + 1.0 / 1024.0)  # the culling margin of neighbour_loop.hpp
+X_BITS = 8
+
+
+def gap(k, x):
+    """Distance along one axis from x (0 <= x < CELL in its cell) to the cell k cells away."""
+    if k > 0:
+        return k * CELL - x
+    if k < 0:
+        return x - (k + 1) * CELL
+    return 0.0
+
+
+def lattice(n=36, seed=2):
+    rng = np.random.default_rng(seed)
+    g = np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) * DP + 0.5 * DP
+    pos = g + rng.normal(0.0, 0.05 * DP, g.shape)
+    cell = np.floor(pos / CELL).astype(int)
+    return pos, cell
+
+
+class Sorted:
+    def __init__(self, pos, cell, x_order):
+        nc = cell.max(0) + 1
+        key = cell[:, 0] + nc[0] * (cell[:, 1] + nc[1] * cell[:, 2])
+        rel = pos - cell * CELL
+        q = np.minimum((rel[:, 0] / CELL * 2**X_BITS).astype(int), 2**X_BITS - 1)
+        order = np.lexsort((q, key)) if x_order else np.argsort(key, kind="stable")
+        self.pos, self.cell, self.rel, self.nc = pos[order], cell[order], rel[order], nc
+        self.begin = np.searchsorted(key[order], np.arange(nc.prod() + 1))
+
+    def warps(self, stride=7):
+        inner = np.nonzero(np.all((self.cell >= 3) & (self.cell <= self.nc - 4), axis=1))[0]
+        return [inner[i : i + 32] for i in range(0, len(inner) - 32, 32 * stride)]
+
+    def accepted(self, i, j):
+        return j != i and float(((self.pos[i] - self.pos[j]) ** 2).sum()) < SUPPORT * SUPPORT
+
+    def rows(self, i):
+        """(row key, cx, lo, hi, across2) of every row of adjacent cells particle i can reach."""
+        r = self.rel[i]
+        cx, cy, cz = self.cell[i]
+        for dz in range(-REACH, REACH + 1):
+            for dy in range(-REACH, REACH + 1):
+                across2 = gap(dz, r[2]) ** 2 + gap(dy, r[1]) ** 2
+                if across2 > LIMIT2:
+                    yield None
+                    continue
+                lo, hi = -REACH, REACH
+                while lo < 0 and across2 + gap(lo, r[0]) ** 2 > LIMIT2:
+                    lo += 1
+                while hi > 0 and across2 + gap(hi, r[0]) ** 2 > LIMIT2:
+                    hi -= 1
+                yield self.nc[0] * ((cy + dy) + self.nc[1] * (cz + dz)), cx, lo, hi, across2
+
+    def plain(self, i, row):
+        key, cx, lo, hi, _ = row
+        return [[self.accepted(i, j) for j in range(self.begin[key + cx + lo], self.begin[key + cx + hi + 1])]]
+
+    def x_ordered(self, i, row):
+        key, cx, lo, hi, across2 = row
+        along = math.sqrt(max(LIMIT2 - across2, 0.0)) + CELL / 2**X_BITS
+        forward, backward = [], []
+        for j in range(self.begin[key + cx], self.begin[key + cx + hi + 1]):
+            forward.append(self.accepted(i, j))
+            if self.pos[j, 0] - self.pos[i, 0] > along:
+                break
+        for j in range(self.begin[key + cx] - 1, self.begin[key + cx + lo] - 1, -1):
+            backward.append(self.accepted(i, j))
+            if self.pos[i, 0] - self.pos[j, 0] > along:
+                break
+        return [forward, backward]
+
+
+def lockstep(loops):
+    """Iterations and iterations with a sum of one loop run by a warp (loops: per thread, accepted flags)."""
+    length = max((len(s) for s in loops), default=0)
+    sums = sum(any(len(s) > t and s[t] for s in loops) for t in range(length))
+    return length, sums
+
+
+def count(sweep, walk):
+    iters = sums = 0
+    warps = sweep.warps()
+    for w in warps:
+        per_thread = [list(sweep.rows(i)) for i in w]
+        for r in range(len(per_thread[0])):
+            loops = [walk(i, rows[r]) if rows[r] else [] for i, rows in zip(w, per_thread)]
+            for part in range(max(len(lp) for lp in loops)):
+                it, su = lockstep([lp[part] if part < len(lp) else [] for lp in loops])
+                iters, sums = iters + it, sums + su
+    return iters / len(warps), sums / len(warps)
+
+
+def count_masks(sweep, chunk=32):
+    iters = sums = 0
+    warps = sweep.warps()
+    for w in warps:
+        per_thread = [list(sweep.rows(i)) for i in w]
+        for r in range(len(per_thread[0])):
+            loops = [sweep.plain(i, rows[r])[0] if rows[r] else [] for i, rows in zip(w, per_thread)]
+            length = max(len(s) for s in loops)
+            for c in range(0, length, chunk):
+                iters += min(chunk, length - c)
+                sums += max(sum(s[c : c + chunk]) for s in loops)
+    return iters / len(warps), sums / len(warps)
+
+
+def count_one_by_one(sweep):
+    tests = sums = 0
+    warps = sweep.warps()
+    for w in warps:
+        streams = []
+        for i in w:
+            flags = []
+            for row in sweep.rows(i):
+                if row:
+                    flags += sweep.plain(i, row)[0]
+            streams.append(flags)
+        at = [0] * len(streams)
+        while True:
+            searched, holding = [], False
+            for t, s in enumerate(streams):
+                start = at[t]
+                while at[t] < len(s) and not s[at[t]]:
+                    at[t] += 1
+                if at[t] < len(s):
+                    holding = True
+                    at[t] += 1
+                searched.append(at[t] - start)
+            if not holding:
+                break
+            tests, sums = tests + max(searched), sums + 1
+    return tests / len(warps), sums / len(warps)
+
+
+def main():
+    pos, cell = lattice()
+    plain = Sorted(pos, cell, x_order=False)
+    ordered = Sorted(pos, cell, x_order=True)
+    rows = {
+        "plain": count(plain, plain.plain),
+        "x-order": count(ordered, ordered.x_ordered),
+        "row masks": count_masks(plain),
+        "one by one": count_one_by_one(plain),
+    }
+    # instructions per candidate test and per pair sum (3D Verlet dam-break sweep, SASS: about 94 per sum)
+    test_cost, sum_cost = 20, 94
+    extra = {"row masks": (2, 8), "one by one": (4, 0)}
+    base = rows["plain"][0] * test_cost + rows["plain"][1] * sum_cost
+    print("loop        iterations/warp  sums/warp  work vs plain (%d per test, %d per sum)" % (test_cost, sum_cost))
+    for name, (iters, sums) in rows.items():
+        dt, ds = extra.get(name, (0, 0))
+        work = iters * (test_cost + dt) + sums * (sum_cost + ds)
+        print("%-11s %15.0f %10.0f  %.3f" % (name, iters, sums, work / base))
+
+
+if __name__ == "__main__":
+    main()
