@@ -169,6 +169,31 @@ part_batched() {
   done
 }
 
+# The candidate loops that are compiled into the CUDA sweeps only on request (bench/README.md): a build
+# with POROSPH_GPU_X_ORDER_SWEEP and POROSPH_GPU_ROW_MASK_SWEEP (VARIANTS_BUILD=DIR, built here when
+# unset; PREBUILT_VARIANTS=DIR for its porosph-bench built elsewhere) against this build's default
+# sweeps, alternating, twice, on the 3D dam break at dp = 0.0035 and the 2D porous channel.
+part_variants() {
+  local vb=${PREBUILT_VARIANTS:-}
+  if [ -z "$vb" ]; then
+    vb=${VARIANTS_BUILD:-build-gpu-variants}
+    log "build (x-order and row-mask sweeps)"
+    cmake_build "$vb" "$out/build-variants.log" "-DPOROSPH_GPU_X_ORDER_SWEEP=ON -DPOROSPH_GPU_ROW_MASK_SWEEP=ON" \
+      porosph-bench || return
+    vb=$vb/bench
+  fi
+  for round in 1 2; do
+    for c in "bench/dambreak3d --set particles.dp=0.0035" bench/porous_channel2d; do
+      # shellcheck disable=SC2086 # c holds the case and its options
+      for v in "$bench|" "$vb/porosph-bench|" "$vb/porosph-bench|--x-order" "$vb/porosph-bench|--row-masks" \
+        "$vb/porosph-bench|--row-masks --x-order"; do
+        log "round $round: ${v%%|*} $c ${v#*|}"
+        ${v%%|*} $c --device cuda --steps "${STEPS:-200}" --warmup 20 ${v#*|} 2>&1 | tail -4 | tee -a "$out/summary.txt"
+      done
+    done
+  done
+}
+
 # Nsight Compute counters of the fluid sweep and the wall pass (3D dam break, dp = 0.0035): executed
 # fp32 adds, multiplies and FMAs (flops = add + mul + 2 fma), bytes moved at DRAM, L2 and L1, and the
 # busiest unit's share of its peak, which is what the roof fraction in bench/RESULTS.md comes from.
@@ -219,7 +244,8 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
     export -f log cmake_build gpu_tests "part_$part"
-    export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD
+    export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD \
+      PREBUILT_VARIANTS VARIANTS_BUILD
     # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed
     timeout -k 5 "$limit" bash -c "part_$part" || echo "part $part: exit $? (124: cut off after $limit s)" | tee -a "$out/summary.txt"
   else
