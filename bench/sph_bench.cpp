@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
     const CaseConfig cfg = read_case(case_dir, overrides);
     const ParticleSet ps = build_particles(cfg);
     auto backend = make_backend(cfg.physics, BackendOptions{device, threads, 0, reach, cell_by_cell, no_cull,
-                                                            generic_terms, !x_order, row_masks});
+                                                            generic_terms, x_order, row_masks});
     backend->upload(ps);
     const PhysicsSetup& ph = cfg.physics;
     // a fixed step from the initial state keeps runs comparable

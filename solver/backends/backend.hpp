@@ -47,8 +47,8 @@ struct BackendOptions {
                                // sums; for benchmarks)
   bool generic_terms = false;  // the fluid sweep that reads every term switch from the case, also where
                                // one is built for its terms (the same sums; for benchmarks and tests)
-  bool no_x_order = false;     // cell-relative storage: cells' particles in arrival order, not by x, and
-                               // rows swept whole (the same pairs; for benchmarks)
+  bool x_order = false;        // cell-relative storage: cells' particles ordered by x, each row walk
+                               // stopped past the particle's reach (the same pairs; for benchmarks)
   bool row_masks = false;      // cell-relative storage: test a row's candidates into a bit mask before
                                // summing their pairs (the same sums; for benchmarks and tests)
 };

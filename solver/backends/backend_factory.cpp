@@ -4,7 +4,7 @@ namespace porosph {
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt) {
   if (opt.reach < 0 || opt.reach > 3) throw std::invalid_argument("neighbour cells per support must be 1, 2 or 3");
-  const SweepOptions sweep{!opt.cell_by_cell, !opt.no_cull, !opt.generic_terms, !opt.no_x_order, opt.row_masks};
+  const SweepOptions sweep{!opt.cell_by_cell, !opt.no_cull, !opt.generic_terms, opt.x_order, opt.row_masks};
   if (opt.device == "cpu") return make_cpu_backend(setup, opt.threads, opt.reach, sweep);
   if (opt.device == "cpu-float") return make_cpu_float_backend(setup, opt.threads, opt.reach, sweep);
   if (opt.device == "cuda") {
