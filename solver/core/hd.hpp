@@ -61,6 +61,13 @@ PSPH_HD T read_only(const T* p) {
 #endif
 }
 
+// The bits that hold every value below count (at least 1, at most 32): what a sort by cell key sorts on.
+PSPH_HD int bits_below(uint64_t count) {
+  int bits = 1;
+  while (bits < 32 && (uint64_t{1} << bits) < count) ++bits;
+  return bits;
+}
+
 // The index of the lowest set bit of a non-zero word.
 PSPH_HD int lowest_bit(uint32_t m) {
 #if PSPH_DEVICE_CODE

@@ -88,8 +88,7 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
   g.total_cells = static_cast<uint32_t>(total);
   // The order along x takes the sort key's spare bits, at most 8 (1/256 of a cell); with fewer than 3 the
   // slack would eat most of what the ordered walk saves.
-  int key_bits = 1;
-  while (key_bits < 32 && (uint64_t{1} << key_bits) < g.key_count()) ++key_bits;
+  const int key_bits = bits_below(g.key_count());
   g.x_bits = cell_relative && sweep.x_order && key_bits <= 29 ? std::min(8, 32 - key_bits) : 0;
   g.x_order_scale = static_cast<Real>(std::ldexp(1.0, g.x_bits) / g.cell_size[0]);
   g.x_slack = static_cast<Real>(std::ldexp(g.cell_size[0], -g.x_bits));

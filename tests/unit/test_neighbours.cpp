@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <set>
 
@@ -196,17 +195,19 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       Vec<double, D> rel;
       for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
       for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
-        std::vector<std::pair<uint32_t, double>> plain, by_masks;
-        for_each_neighbour_within(
-            grid, begin.data(), key[i], xr.data(), rel, support2, i,
-            [&](uint32_t j, const Vec<double, D>& rij, double r2, double) { plain.emplace_back(j, r2 + rij[0]); },
-            which);
-        for_each_neighbour_within(
-            masked, begin.data(), key[i], xr.data(), rel, support2, i,
-            [&](uint32_t j, const Vec<double, D>& rij, double r2, double) { by_masks.emplace_back(j, r2 + rij[0]); },
-            which);
+        // j, r2 and r_ij of each pair in turn
+        std::vector<double> plain, by_masks;
+        const auto record = [](std::vector<double>& into) {
+          return [&into](uint32_t j, const Vec<double, D>& rij, double r2, double) {
+            into.push_back(j);
+            into.push_back(r2);
+            for (int d = 0; d < D; ++d) into.push_back(rij[d]);
+          };
+        };
+        for_each_neighbour_within(grid, begin.data(), key[i], xr.data(), rel, support2, i, record(plain), which);
+        for_each_neighbour_within(masked, begin.data(), key[i], xr.data(), rel, support2, i, record(by_masks), which);
         EXPECT_EQ(by_masks, plain) << "particle " << i << ", row masks";
-        if (which == Candidates::fluid_and_walls) masked_pairs += by_masks.size();
+        if (which == Candidates::fluid_and_walls) masked_pairs += by_masks.size() / (D + 2);
       }
     }
     pairs += brute.size();
@@ -218,9 +219,10 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   // The candidates in cells beyond reach are skipped: in 3D a quarter (reach 1) to a third (reach 2) of
   // them, in 2D a tenth (the corner cells only).
   EXPECT_LT(static_cast<double>(candidates_reachable), (D == 3 ? 0.85 : 0.95) * static_cast<double>(candidates_all));
+  // The x-ordered walk stops past each row's reach: 16-38 % fewer candidates than the reachable cells
+  // hold (random particles, reach 1-3, 2D and 3D).
   if (grid.x_bits) {
-    std::printf("reach %d: %zu candidates in reachable cells, %zu in x order\n", reach, candidates_rows,
-                candidates_ordered);
+    EXPECT_LT(static_cast<double>(candidates_ordered), 0.9 * static_cast<double>(candidates_rows));
   }
 }
 

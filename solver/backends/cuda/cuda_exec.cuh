@@ -4,6 +4,7 @@
 #include <cuda_runtime.h>
 
 #include "core/gpu_block.hpp"
+#include "core/hd.hpp"
 
 #include <thrust/binary_search.h>
 #include <thrust/device_ptr.h>
@@ -183,9 +184,7 @@ class CudaExec {
                   uint32_t* scratch_keys, uint32_t* scratch_values, int sub_bits = 0) {
     iota_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(perm, n);
     check_launch("iota");
-    int end_bit = 1;
-    while (end_bit < 32 && (1ull << end_bit) < nkeys) ++end_bit;
-    end_bit += sub_bits;
+    const int end_bit = bits_below(nkeys) + sub_bits;
     cub::DoubleBuffer<uint32_t> k(keys, scratch_keys), v(perm, scratch_values);
     size_t temp = 0;
     cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, k, v, n, 0, end_bit, stream_), "SortPairs size");
