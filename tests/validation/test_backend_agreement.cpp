@@ -15,14 +15,14 @@ using namespace porosph::test;
 namespace {
 
 // Relative L2 difference of u after `steps` fixed steps of a channel case on two backends.
-double velocity_difference(const std::string& tutorial, const std::string& a, const std::string& b, int steps,
+double velocity_difference(const std::string& tutorial, const BackendOptions& a, const BackendOptions& b, int steps,
                            double* mass_drift_b) {
   const CaseConfig cfg = read_case(source_root() / "tutorials" / tutorial, {"particles.dp=5e-5", "time.dt=1.5e-5"});
   const ParticleSet ps = build_particles(cfg);
   ParticleSet out[2];
-  const std::string dev[2] = {a, b};
+  const BackendOptions opt[2] = {a, b};
   for (int k = 0; k < 2; ++k) {
-    auto be = make_backend(cfg.physics, BackendOptions{dev[k], 2, 0});
+    auto be = make_backend(cfg.physics, opt[k]);
     be->upload(ps);
     const double m0 = be->totals().mass[0];
     for (int s = 0; s < steps; ++s) be->step(cfg.time.dt_fixed);
@@ -39,6 +39,11 @@ double velocity_difference(const std::string& tutorial, const std::string& a, co
     }
   }
   return std::sqrt(num / den);
+}
+
+double velocity_difference(const std::string& tutorial, const std::string& a, const std::string& b, int steps,
+                           double* mass_drift_b) {
+  return velocity_difference(tutorial, BackendOptions{a, 2, 0}, BackendOptions{b, 2, 0}, steps, mass_drift_b);
 }
 
 }  // namespace
@@ -68,4 +73,30 @@ TEST(BackendAgreement, CudaMatchesCpuFloat) {
   const double diff = velocity_difference("couette", "cpu-float", "cuda", 1000, &drift);
   std::printf("    cuda vs cpu-float after 1000 steps: relative L2 difference of v %.3e\n", diff);
   EXPECT_LT(diff, 1e-5);
+}
+
+// The row masks change only when a pair's test runs, not which pairs are summed or in what order: the
+// same state bit for bit after many steps. The x order sums the same pairs in another order (round-off).
+TEST(BackendAgreement, CpuFloatLoopVariantsGiveThePlainLoopsState) {
+  BackendOptions plain{"cpu-float", 2, 0}, masks = plain, ordered = plain;
+  masks.row_masks = true;
+  ordered.x_order = true;
+  double drift = 0;
+  EXPECT_EQ(velocity_difference("poiseuille", plain, masks, 200, &drift), 0.0);
+  const double diff = velocity_difference("poiseuille", plain, ordered, 200, &drift);
+  std::printf("    cpu-float in x order vs arrival order after 200 steps: relative L2 difference of v %.3e\n", diff);
+  EXPECT_LT(diff, 1e-5);
+  EXPECT_EQ(drift, 0.0);
+}
+
+// Positions in double are absolute, and both loops need them relative to their cell: asking the double
+// backend for them is an error, not a silent run of the plain loop under the variant's name.
+TEST(BackendAgreement, CpuFloatLoopVariantsRefusedByCpuDouble) {
+  const CaseConfig cfg = read_case(source_root() / "tutorials" / "poiseuille", {"particles.dp=5e-5"});
+  BackendOptions opt{"cpu", 1, 0};
+  opt.row_masks = true;
+  EXPECT_THROW(make_backend(cfg.physics, opt), std::invalid_argument);
+  opt.row_masks = false;
+  opt.x_order = true;
+  EXPECT_THROW(make_backend(cfg.physics, opt), std::invalid_argument);
 }

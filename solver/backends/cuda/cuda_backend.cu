@@ -37,11 +37,19 @@ constexpr int kCudaReach = 2;
 
 std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, SweepOptions sweep) {
   if (reach == 0) reach = kCudaReach;
+    // A timing asked for a loop that this build's sweeps do not have would otherwise time the default loop
+    // under the variant's name (neighbours/neighbour_loop.hpp says why they are compiled only on request).
 #ifndef POROSPH_GPU_X_ORDER_SWEEP
-  sweep.x_order = false;  // the sweeps of this build walk whole rows (neighbours/neighbour_loop.hpp)
+  if (sweep.x_order)
+    throw std::invalid_argument(
+        "--x-order: this CUDA build's sweeps walk whole rows; build with "
+        "-DPOROSPH_GPU_X_ORDER_SWEEP=ON for the x-ordered walk");
 #endif
 #ifndef POROSPH_GPU_ROW_MASK_SWEEP
-  sweep.row_masks = false;  // nor do they test rows into masks
+  if (sweep.row_masks)
+    throw std::invalid_argument(
+        "--row-masks: this CUDA build's sweeps test candidates one by one; build with "
+        "-DPOROSPH_GPU_ROW_MASK_SWEEP=ON for the row masks");
 #endif
   auto exec = std::make_unique<CudaExec>(gpu);
   cudaDeviceProp prop{};
