@@ -19,6 +19,12 @@ mp_tests_bin="$build/tests/multiphase_tests"
 bench="$build/bench/porosph-bench"
 roofline="$build/bench/gpu-roofline"
 porosph="$build/solver/porosph"
+# PREBUILT_TAR=FILE: the archive of bench/prebuild_gpu.sh, unpacked here as PREBUILT and PREBUILT_VARIANTS.
+if [ -n "${PREBUILT_TAR:-}" ]; then
+  PREBUILT=/tmp/porosph-prebuilt
+  rm -rf "$PREBUILT" && mkdir -p "$PREBUILT" && tar -xJf "$PREBUILT_TAR" -C "$PREBUILT" &&
+    PREBUILT_VARIANTS=$PREBUILT/variants && log "unpacked $PREBUILT_TAR (commit $(head -1 "$PREBUILT/COMMIT" 2>/dev/null))"
+fi
 # PREBUILT=DIR: binaries built elsewhere for sm_90 (saves the build's device time); used if they start.
 if [ -n "${PREBUILT:-}" ] && LD_LIBRARY_PATH="$PREBUILT" "$PREBUILT/validation_tests" --gtest_list_tests >/dev/null 2>&1; then
   export LD_LIBRARY_PATH="$PREBUILT${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
@@ -56,6 +62,29 @@ gpu_tests() {
   log "$1: gpu multiphase tests"
   "$4" --gtest_filter='*/cuda' >"$out/$1_multiphase.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]" "$out/$1_multiphase.log" | tee -a "$out/summary.txt"
+}
+
+# The figures that matter most, in the order they matter, for a call with little device time: the 3D dam
+# break at dp = 0.0035 (the issue's target case), the GPU agreement, term-set and rest-box tests, the card's
+# ceilings, the other sizes and the porous channel, then the row masks on the target case.
+part_quick() {
+  b() {
+    log "$*"
+    timeout 60 "$bench" "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+  }
+  b bench/dambreak3d --set particles.dp=0.0035
+  log "gpu agreement, term-set and rest-box tests"
+  timeout -k 5 60 "$tests_bin" --gtest_filter='*TermSets*/cuda:BackendAgreement.Cuda*:*RestBox*/cuda' \
+    >"$out/quick_tests.log" 2>&1
+  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/quick_tests.log" | tee -a "$out/summary.txt"
+  timeout 20 "$roofline" | tee -a "$out/summary.txt"
+  for dp in 0.005 0.003; do b bench/dambreak3d --set particles.dp=$dp; done
+  b bench/porous_channel2d
+  b bench/dambreak3d --set particles.dp=0.00185
+  [ -x "${PREBUILT_VARIANTS:-}/porosph-bench" ] || return 0
+  log "row masks, dambreak3d dp=0.0035"
+  timeout 30 "$PREBUILT_VARIANTS/porosph-bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 \
+    --set particles.dp=0.0035 --row-masks 2>&1 | tail -4 | tee -a "$out/summary.txt"
 }
 
 part_tests() {

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Builds, on this machine (no GPU needed), everything bench/run_gpu.sh runs on the GPU machine, and packs
+# it into one archive to carry there: a GPU call then spends no device time on building, and a failed start
+# costs nothing to redo. Usage: bench/prebuild_gpu.sh [DIR] (default .gpu, which .git/info/exclude should
+# ignore); on the GPU machine: PREBUILT_TAR=DIR/bin.tar.xz bench/run_gpu.sh, carrying DIR.
+# The default build for sm_90 (tests, benchmark, roofline, solver) and, for the 'variants' part, the
+# benchmark alone with the sweeps that are compiled only on request. libstdc++ is linked statically and
+# libgomp travels along, so the binaries start on the GPU machine's own distribution.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+dir=$(realpath -m "${1:-$root/.gpu}")
+cd "$root"
+common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPOROSPH_ENABLE_GMSH=OFF
+  "-DCMAKE_EXE_LINKER_FLAGS=-static-libstdc++ -static-libgcc")
+jobs=$(nproc)
+echo "prebuild: default build (build-gpu)"
+cmake -S . -B build-gpu "${common[@]}" >/dev/null
+cmake --build build-gpu -j "$jobs" --target porosph-bench gpu-roofline validation_tests multiphase_tests \
+  gpu_unit_tests porosph
+echo "prebuild: variant sweeps (build-gpu-variants)"
+cmake -S . -B build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF -DPOROSPH_GPU_X_ORDER_SWEEP=ON \
+  -DPOROSPH_GPU_ROW_MASK_SWEEP=ON >/dev/null
+cmake --build build-gpu-variants -j "$jobs" --target porosph-bench
+stage=$(mktemp -d)
+trap 'rm -rf "$stage"' EXIT
+mkdir -p "$stage/variants"
+cp build-gpu/bench/porosph-bench build-gpu/bench/gpu-roofline build-gpu/tests/validation_tests \
+  build-gpu/tests/multiphase_tests build-gpu/tests/gpu_unit_tests build-gpu/solver/porosph "$stage/"
+cp build-gpu-variants/bench/porosph-bench "$stage/variants/"
+gomp=$(ldd build-gpu/bench/porosph-bench | awk '/libgomp/ {print $3}')
+[ -n "$gomp" ] && cp "$gomp" "$stage/" && cp "$gomp" "$stage/variants/"
+strip "$stage"/porosph-bench "$stage"/gpu-roofline "$stage"/*_tests "$stage"/porosph "$stage"/variants/porosph-bench
+git rev-parse --short HEAD >"$stage/COMMIT"
+git diff --quiet HEAD || echo "+ uncommitted changes" >>"$stage/COMMIT"
+mkdir -p "$dir"
+tar -cJf "$dir/bin.tar.xz" -C "$stage" .
+echo "prebuild: $dir/bin.tar.xz ($(du -h "$dir/bin.tar.xz" | cut -f1)), commit $(head -1 "$stage/COMMIT")"
