@@ -50,6 +50,11 @@ if [ "${SKIP_BUILD:-0}" != 1 ]; then
 fi
 case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
 
+# A validation test log's verdicts and the figures it prints, into the summary.
+validation_lines() {
+  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$1" | tee -a "$out/summary.txt"
+}
+
 # gpu_tests NAME UNIT VALIDATION MULTIPHASE: one build's GPU unit, validation and multiphase tests, logged
 # as $out/NAME_*.log.
 gpu_tests() {
@@ -58,7 +63,7 @@ gpu_tests() {
   grep -E "^\[  (PASSED|FAILED) |FAILED \]" "$out/$1_unit.log" | tee -a "$out/summary.txt"
   log "$1: gpu tests"
   "$3" --gtest_filter='*/cuda*:BackendAgreement.Cuda*:SeedResolutionGpu.*' >"$out/$1_tests.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/$1_tests.log" | tee -a "$out/summary.txt"
+  validation_lines "$out/$1_tests.log"
   log "$1: gpu multiphase tests"
   "$4" --gtest_filter='*/cuda' >"$out/$1_multiphase.log" 2>&1
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]" "$out/$1_multiphase.log" | tee -a "$out/summary.txt"
@@ -76,7 +81,7 @@ part_quick() {
   log "gpu agreement, term-set and rest-box tests"
   timeout -k 5 60 "$tests_bin" --gtest_filter='*TermSets*/cuda:BackendAgreement.Cuda*:*RestBox*/cuda' \
     >"$out/quick_tests.log" 2>&1
-  grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$out/quick_tests.log" | tee -a "$out/summary.txt"
+  validation_lines "$out/quick_tests.log"
   timeout 20 "$roofline" | tee -a "$out/summary.txt"
   for dp in 0.005 0.003; do b bench/dambreak3d --set particles.dp=$dp; done
   b bench/porous_channel2d
@@ -272,7 +277,7 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit_var="TIME_$part"
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
-    export -f log cmake_build gpu_tests "part_$part"
+    export -f log cmake_build validation_lines gpu_tests "part_$part"
     export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD \
       PREBUILT_VARIANTS VARIANTS_BUILD
     # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed

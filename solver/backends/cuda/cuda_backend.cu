@@ -35,10 +35,10 @@ bool cuda_device_available(std::string* why) {
 // particles and 5 % on the 2D porous channel (H100, bench/RESULTS.md), for 7 bytes per particle more.
 constexpr int kCudaReach = 2;
 
+// A loop that this build's sweeps do not have is refused: a timing would otherwise run the default loop
+// under the variant's name (neighbours/neighbour_loop.hpp says why they are compiled only on request).
 std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, SweepOptions sweep) {
   if (reach == 0) reach = kCudaReach;
-    // A timing asked for a loop that this build's sweeps do not have would otherwise time the default loop
-    // under the variant's name (neighbours/neighbour_loop.hpp says why they are compiled only on request).
 #ifndef POROSPH_GPU_X_ORDER_SWEEP
   if (sweep.x_order)
     throw std::invalid_argument(
