@@ -1,8 +1,10 @@
 // The fluid sweeps built for a fixed term set (sph/term_set.hpp) give the sums of the sweep that reads
 // every switch from the case: a dam break (free surface) and Poiseuille start-up (viscous) stepped with
 // each, on each backend. And a case takes a fixed set only when every switch matches.
+#include <array>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "backends/backend.hpp"
 #include "case/particle_builder.hpp"
@@ -23,39 +25,86 @@ struct CaseRun {
   TermSet set;   // the fixed set the case takes
 };
 
-// Relative L2 differences of fluid velocity and of density - rho0 after the steps, fixed set against
-// generic sweep.
-void difference(const CaseRun& c, const std::string& device, double& dv, double& drho) {
-  const CaseConfig cfg = read_case(c.dir, c.overrides);
-  ASSERT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics)), c.set);
-  const ParticleSet ps = build_particles(cfg);
-  ParticleSet out[2];
-  for (int k = 0; k < 2; ++k) {
-    BackendOptions opt{device, 2, 0};
-    opt.generic_terms = k == 1;
-    auto be = make_backend(cfg.physics, opt);
-    be->upload(ps);
-    StepStats st;
-    for (int s = 0; s < c.steps; ++s) st = be->step(cfg.time.dt_fixed);
-    // a run that blew up would compare noise
-    ASSERT_TRUE(std::isfinite(st.v_max2) && st.v_max2 < c.v_max * c.v_max) << c.dir << ": |v| " << std::sqrt(st.v_max2);
-    be->download(out[k]);
-  }
-  const double rho0 = cfg.physics.phases[0].rho0;
+// ||a - b|| / ||b - base|| over the fluid, of the velocity and of the density, base giving each
+// particle's reference velocity and density.
+template <class Base>
+void relative_difference(const ParticleSet& a, const ParticleSet& b, Base base, double& dv, double& drho) {
   double nv = 0, dv2 = 0, nr = 0, dr2 = 0;
-  for (size_t i = 0; i < ps.size(); ++i) {
-    if (!Tag::is_fluid(ps.tag[i])) continue;
+  for (size_t i = 0; i < b.size(); ++i) {
+    if (!Tag::is_fluid(b.tag[i])) continue;
+    const auto [v0, rho0] = base(i);
     for (int d = 0; d < 2; ++d) {
-      nv += out[1].vel[d][i] * out[1].vel[d][i];
-      dv2 += std::pow(out[0].vel[d][i] - out[1].vel[d][i], 2);
+      nv += std::pow(b.vel[d][i] - v0[d], 2);
+      dv2 += std::pow(a.vel[d][i] - b.vel[d][i], 2);
     }
-    nr += std::pow(out[1].rho[i] - rho0, 2);
-    dr2 += std::pow(out[0].rho[i] - out[1].rho[i], 2);
+    nr += std::pow(b.rho[i] - rho0, 2);
+    dr2 += std::pow(a.rho[i] - b.rho[i], 2);
   }
   ASSERT_GT(nv, 0.0);
   dv = std::sqrt(dv2 / nv);
   // In float the slow Poiseuille start-up leaves every density at rho0: then the other run must too.
   drho = nr > 0 ? std::sqrt(dr2 / nr) : (dr2 > 0 ? INFINITY : 0.0);
+}
+
+struct Differences {
+  double run_v, run_rho;          // of v and rho - rho0 after the steps, each sweep from the start
+  double probe_v, probe_rho;      // of the changes of v and rho in one probe step from the same state
+  double control_v, control_rho;  // the probe's, the generic sweep's without one of the case's terms
+};
+
+std::unique_ptr<Backend> backend(const PhysicsSetup& physics, const std::string& device, bool generic) {
+  BackendOptions opt{device, 2, 0};
+  opt.generic_terms = generic;
+  return make_backend(physics, opt);
+}
+
+// Each sweep steps the case from the start; then each takes one probe step from the generic sweep's final
+// state. The probe step is 50 of the case's steps long, so that its changes of v and rho (linear in the
+// rates under Verlet) stand far above the last bit of the stored v and rho: it compares the two sweeps'
+// rates at a developed state, which the runs from the start cannot do in float, where a free surface
+// amplifies a difference of round-off over the steps. The control is the probe step of the generic
+// sweep with one of the case's terms switched off (drop), which the tolerance must tell apart.
+template <class Drop>
+Differences differences(const CaseRun& c, const std::string& device, Drop drop) {
+  const CaseConfig cfg = read_case(c.dir, c.overrides);
+  EXPECT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics)), c.set);
+  const ParticleSet ps = build_particles(cfg);
+  ParticleSet out[2], probe[3];
+  StepperState developed;
+  for (int k = 0; k < 2; ++k) {
+    auto be = backend(cfg.physics, device, k == 1);
+    be->upload(ps);
+    StepStats st;
+    for (int s = 0; s < c.steps; ++s) st = be->step(cfg.time.dt_fixed);
+    // a run that blew up would compare noise
+    EXPECT_TRUE(std::isfinite(st.v_max2) && st.v_max2 < c.v_max * c.v_max) << c.dir << ": |v| " << std::sqrt(st.v_max2);
+    be->download(out[k]);
+    if (k == 1) developed = be->save_state();
+  }
+  PhysicsSetup dropped = cfg.physics;
+  drop(dropped);
+  for (int k = 0; k < 3; ++k) {
+    auto be = backend(k < 2 ? cfg.physics : dropped, device, k > 0);
+    be->upload(ps);
+    be->restore_state(developed);
+    be->step(50 * cfg.time.dt_fixed);
+    be->download(probe[k]);
+  }
+  Differences r{};
+  const double rho0 = cfg.physics.phases[0].rho0;
+  relative_difference(
+      out[0], out[1],
+      [&](size_t) {
+        return std::pair{std::array<double, 2>{0, 0}, rho0};
+      },
+      r.run_v, r.run_rho);
+  const ParticleSet& s = out[1];
+  const auto developed_state = [&](size_t i) {
+    return std::pair{std::array<double, 2>{s.vel[0][i], s.vel[1][i]}, s.rho[i]};
+  };
+  relative_difference(probe[0], probe[1], developed_state, r.probe_v, r.probe_rho);
+  relative_difference(probe[2], probe[1], developed_state, r.control_v, r.control_rho);
+  return r;
 }
 
 }  // namespace
@@ -72,18 +121,31 @@ TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
        1e-4,
        TermSet::viscous},
   };
-  // The same operations in the same order on the CPU: equal to round-off. The GPU build (fast math) may
-  // contract and round them differently in the two sweeps; a term left out or added moves v and rho by
-  // 1e-2 or more of their norm.
+  // The controls: the dam break without its artificial viscosity and density diffusion, Poiseuille
+  // without its viscosity.
+  const auto drop_dissipation = [](PhysicsSetup& p) {
+    p.artificial_alpha = 0;
+    p.density_diffusion = DensityDiffusion::none;
+    p.laminar = false;
+  };
+  // The same operations in the same order on the CPU: the same rates, and the same state after the steps
+  // from the start. The GPU build (fast math) may contract and round them differently in the two sweeps:
+  // rates equal to float round-off, but after 1000 steps of the dam break, whose free surface amplifies
+  // round-off, v differs by 2.7e-5 and rho - rho0 by 2.8e-3 (H100), so only the CPU's runs are compared.
   const double tol = device() == "cpu" ? 1e-13 : 1e-5;
   for (const CaseRun& run : runs) {
-    double dv = 0, drho = 0;
-    difference(run, device(), dv, drho);
+    const Differences d = differences(run, device(), drop_dissipation);
     std::printf(
-        "    %s: fixed set vs generic sweep after %d steps, relative L2 difference of v %.2e, of rho - rho0 %.2e\n",
-        run.dir.filename().c_str(), run.steps, dv, drho);
-    EXPECT_LE(dv, tol) << run.dir;
-    EXPECT_LE(drho, tol) << run.dir;
+        "    %s: fixed set vs generic sweep, relative L2 difference after %d steps of v %.2e, of rho - rho0 "
+        "%.2e; of a probe step's changes of v %.2e, of rho %.2e (control without dissipation: %.2e, %.2e)\n",
+        run.dir.filename().c_str(), run.steps, d.run_v, d.run_rho, d.probe_v, d.probe_rho, d.control_v, d.control_rho);
+    EXPECT_LE(d.probe_v, tol) << run.dir;
+    EXPECT_LE(d.probe_rho, tol) << run.dir;
+    EXPECT_GT(d.control_v, 100 * tol) << run.dir;
+    if (device() != "cuda") {
+      EXPECT_LE(d.run_v, tol) << run.dir;
+      EXPECT_LE(d.run_rho, tol) << run.dir;
+    }
   }
 }
 POROSPH_ALL_BACKENDS(TermSets);
