@@ -70,14 +70,16 @@ gpu_tests() {
 }
 
 # The figures that matter most, in the order they matter, for a call with little device time: the 3D dam
-# break at dp = 0.0035 (the target case), the GPU agreement, term-set and rest-box tests, the card's
-# ceilings, the other sizes and the porous channel, then the row masks on the target case.
+# break at dp = 0.0035 (the target case; with the CUDA backend's default, cells in x order, and
+# without), the GPU agreement, term-set and rest-box tests, the card's ceilings, the other sizes and the
+# porous channel.
 part_quick() {
   b() {
     log "$*"
     timeout 60 "$bench" "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
   }
   b bench/dambreak3d --set particles.dp=0.0035
+  b bench/dambreak3d --set particles.dp=0.0035 --no-x-order
   log "gpu agreement, term-set and rest-box tests"
   timeout -k 5 60 "$tests_bin" --gtest_filter='*TermSets*/cuda:BackendAgreement.Cuda*:*RestBox*/cuda' \
     >"$out/quick_tests.log" 2>&1
@@ -86,10 +88,6 @@ part_quick() {
   for dp in 0.005 0.003; do b bench/dambreak3d --set particles.dp=$dp; done
   b bench/porous_channel2d
   b bench/dambreak3d --set particles.dp=0.00185
-  [ -x "${PREBUILT_VARIANTS:-}/porosph-bench" ] || return 0
-  log "row masks, dambreak3d dp=0.0035"
-  timeout 30 "$PREBUILT_VARIANTS/porosph-bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 \
-    --set particles.dp=0.0035 --row-masks 2>&1 | tail -4 | tee -a "$out/summary.txt"
 }
 
 part_tests() {
@@ -204,9 +202,10 @@ part_batched() {
 }
 
 # The candidate loops that are compiled into the CUDA sweeps only on request (bench/README.md): a build
-# with POROSPH_GPU_X_ORDER_SWEEP and POROSPH_GPU_ROW_MASK_SWEEP (VARIANTS_BUILD=DIR, built here when
-# unset; PREBUILT_VARIANTS=DIR for its porosph-bench built elsewhere) against this build's default
-# sweeps, alternating, twice, on the 3D dam break at dp = 0.0035 and the 2D porous channel.
+# with POROSPH_GPU_X_ORDER_SWEEP (the x order in 2D too) and POROSPH_GPU_ROW_MASK_SWEEP (VARIANTS_BUILD=DIR,
+# built here when unset; PREBUILT_VARIANTS=DIR for its porosph-bench built elsewhere) against this build's
+# default sweeps (cells in x order in 3D) and its plain loop, alternating, twice, on the 3D dam break at
+# dp = 0.0035 and the 2D porous channel.
 part_variants() {
   local vb=${PREBUILT_VARIANTS:-}
   if [ -z "$vb" ]; then
@@ -219,8 +218,8 @@ part_variants() {
   for round in 1 2; do
     for c in "bench/dambreak3d --set particles.dp=0.0035" bench/porous_channel2d; do
       # shellcheck disable=SC2086 # c holds the case and its options
-      for v in "$bench|" "$vb/porosph-bench|" "$vb/porosph-bench|--x-order" "$vb/porosph-bench|--row-masks" \
-        "$vb/porosph-bench|--row-masks --x-order"; do
+      for v in "$bench|" "$bench|--no-x-order" "$vb/porosph-bench|--no-x-order" "$vb/porosph-bench|--x-order" \
+        "$vb/porosph-bench|--row-masks --no-x-order"; do
         log "round $round: ${v%%|*} $c ${v#*|}"
         ${v%%|*} $c --device cuda --steps "${STEPS:-200}" --warmup 20 ${v#*|} 2>&1 | tail -4 | tee -a "$out/summary.txt"
       done

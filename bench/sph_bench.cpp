@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "backends/backend.hpp"
 #include "case/case_config.hpp"
@@ -29,10 +30,12 @@ int main(int argc, char** argv) {
   app.add_flag("--generic-terms", generic_terms,
                "the fluid sweep that reads every term switch from the case, also where one is built for its terms "
                "(the same sums)");
-  bool x_order = SweepOptions{}.x_order;
-  app.add_flag("--x-order,!--no-x-order", x_order,
-               "cuda, cpu-float: order each cell's particles by x and stop each row walk past the particle's reach "
-               "(--no-x-order: arrival order, rows swept whole; the same pairs)");
+  bool x_order_on = false, x_order_off = false;
+  auto* on = app.add_flag("--x-order", x_order_on,
+                          "cuda, cpu-float: order each cell's particles by x and stop each row walk past the "
+                          "particle's reach (the same pairs; the CUDA backend's default in 3D)");
+  app.add_flag("--no-x-order", x_order_off, "cuda, cpu-float: arrival order in each cell, rows swept whole")
+      ->excludes(on);
   bool row_masks = false;
   app.add_flag("--row-masks", row_masks,
                "cuda, cpu-float: test each row's candidates 32 at a time into a bit mask before summing their pairs "
@@ -42,6 +45,8 @@ int main(int argc, char** argv) {
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   CLI11_PARSE(app, argc, argv);
+  std::optional<bool> x_order;  // unset: the backend's default
+  if (x_order_on || x_order_off) x_order = x_order_on;
 
   try {
     const CaseConfig cfg = read_case(case_dir, overrides);

@@ -2,6 +2,7 @@
 // What the run driver sees of a backend: upload particles, advance, reduce, download. Backends are
 // Stepper<D, Real, Exec> behind this interface; they own the memory and the parallel loops only.
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -47,10 +48,11 @@ struct BackendOptions {
                                // sums; for benchmarks)
   bool generic_terms = false;  // the fluid sweep that reads every term switch from the case, also where
                                // one is built for its terms (the same sums; for benchmarks and tests)
-  bool x_order = false;        // cell-relative storage: cells' particles ordered by x, each row walk
-                               // stopped past the particle's reach (the same pairs; for benchmarks)
-  bool row_masks = false;      // cell-relative storage: test a row's candidates into a bit mask before
-                               // summing their pairs (the same sums; for benchmarks and tests)
+  // cell-relative storage: cells' particles ordered by x, each row walk stopped past the particle's reach
+  // (the same pairs); unset: the backend's default (on for CUDA in 3D)
+  std::optional<bool> x_order = std::nullopt;
+  bool row_masks = false;  // cell-relative storage: test a row's candidates into a bit mask before summing
+                           // their pairs (the same sums; for benchmarks and tests)
 };
 
 std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOptions& opt);

@@ -7,7 +7,7 @@ std::unique_ptr<Backend> make_backend(const PhysicsSetup& setup, const BackendOp
   const SweepOptions sweep{!opt.cell_by_cell, !opt.no_cull, !opt.generic_terms, opt.x_order, opt.row_masks};
   if (opt.device == "cpu") {
     // positions in double are absolute, not relative to their cell, which both loops need
-    if (opt.x_order || opt.row_masks)
+    if (opt.x_order.value_or(false) || opt.row_masks)
       throw std::invalid_argument(
           "--x-order and --row-masks apply to cell-relative storage: --device cuda or cpu-float");
     return make_cpu_backend(setup, opt.threads, opt.reach, sweep);

@@ -320,15 +320,17 @@ PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint
   });
 }
 
-// The x-ordered walk is in the GPU's sweeps only in a build that asks for it (CMake option
-// POROSPH_GPU_X_ORDER_SWEEP): behind a runtime switch alone, its code changed the register allocation of
-// the default sweep (24-32 bytes of spills in the 3D Verlet sweep instead of none). Untimed on a GPU so
-// far; a model of lockstep warps on a lattice (bench/warp_model.py) predicts 1 %: 8 % fewer candidate
-// iterations per warp, but as many with at least one accepted pair, which is what a warp pays for.
+// The x-ordered walk is in the GPU's 3D sweeps, where it is the CUDA backend's default: 7 % faster on
+// the 3D dam break (2.77 M particles, H100, bench/RESULTS.md 2026-12-21), where a model of lockstep warps
+// on a lattice (bench/warp_model.py) had predicted 1 %. In the 2D sweeps only in a build that asks for it
+// (CMake option POROSPH_GPU_X_ORDER_SWEEP): there it was 2 % slower on the porous channel, and behind a
+// runtime switch alone its code changes the register allocation of the plain sweep.
 #if defined(POROSPH_GPU_X_ORDER_SWEEP) || !PSPH_DEVICE_CODE
+template <int D>
 inline constexpr bool kXOrderSweepCompiled = true;
 #else
-inline constexpr bool kXOrderSweepCompiled = false;
+template <int D>
+inline constexpr bool kXOrderSweepCompiled = D == 3;
 #endif
 // The same for the row masks (POROSPH_GPU_ROW_MASK_SWEEP), untimed on a GPU too.
 #if defined(POROSPH_GPU_ROW_MASK_SWEEP) || !PSPH_DEVICE_CODE
@@ -423,7 +425,7 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
       return;
     }
   }
-  if constexpr (kXOrderSweepCompiled) {
+  if constexpr (kXOrderSweepCompiled<D>) {
     if (g.x_bits > 0 && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
       for_each_x_ordered_candidate(g, cell_begin, g.cell_of_sort_key(own_key), xr, ri, support2,
                                    static_cast<int>(which), candidate);

@@ -89,7 +89,7 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
   // The order along x takes the sort key's spare bits, at most 8 (1/256 of a cell); with fewer than 3 the
   // slack would eat most of what the ordered walk saves.
   const int key_bits = bits_below(g.key_count());
-  g.x_bits = cell_relative && sweep.x_order && key_bits <= 29 ? std::min(8, 32 - key_bits) : 0;
+  g.x_bits = cell_relative && sweep.x_order.value_or(false) && key_bits <= 29 ? std::min(8, 32 - key_bits) : 0;
   g.x_order_scale = static_cast<Real>(std::ldexp(1.0, g.x_bits) / g.cell_size[0]);
   g.x_slack = static_cast<Real>(std::ldexp(g.cell_size[0], -g.x_bits));
   return g;

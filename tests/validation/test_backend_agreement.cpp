@@ -1,5 +1,5 @@
 // The float backends against the double CPU backend on the same case and the same number of steps:
-// Poiseuille start-up at test resolution, velocities compared particle by particle (by id).
+// channel flows at test resolution and the 3D dam break, velocities compared particle by particle (by id).
 #include <gtest/gtest.h>
 #include <cmath>
 
@@ -14,10 +14,10 @@ using namespace porosph::test;
 
 namespace {
 
-// Relative L2 difference of u after `steps` fixed steps of a channel case on two backends.
-double velocity_difference(const std::string& tutorial, const BackendOptions& a, const BackendOptions& b, int steps,
-                           double* mass_drift_b) {
-  const CaseConfig cfg = read_case(source_root() / "tutorials" / tutorial, {"particles.dp=5e-5", "time.dt=1.5e-5"});
+// Relative L2 difference of v after `steps` fixed steps of a case on two backends.
+double velocity_difference(const std::filesystem::path& dir, const std::vector<std::string>& overrides,
+                           const BackendOptions& a, const BackendOptions& b, int steps, double* mass_drift_b) {
+  const CaseConfig cfg = read_case(dir, overrides);
   const ParticleSet ps = build_particles(cfg);
   ParticleSet out[2];
   const BackendOptions opt[2] = {a, b};
@@ -32,7 +32,7 @@ double velocity_difference(const std::string& tutorial, const BackendOptions& a,
   double num = 0, den = 0;
   for (size_t i = 0; i < ps.size(); ++i) {
     if (!Tag::is_fluid(ps.tag[i])) continue;
-    for (int d = 0; d < 2; ++d) {
+    for (int d = 0; d < cfg.physics.dim; ++d) {
       const double da = out[0].vel[d][i], db = out[1].vel[d][i];
       num += (da - db) * (da - db);
       den += da * da;
@@ -41,9 +41,25 @@ double velocity_difference(const std::string& tutorial, const BackendOptions& a,
   return std::sqrt(num / den);
 }
 
+// A channel case at test resolution.
+double velocity_difference(const std::string& tutorial, const BackendOptions& a, const BackendOptions& b, int steps,
+                           double* mass_drift_b) {
+  return velocity_difference(source_root() / "tutorials" / tutorial, {"particles.dp=5e-5", "time.dt=1.5e-5"}, a, b,
+                             steps, mass_drift_b);
+}
+
 double velocity_difference(const std::string& tutorial, const std::string& a, const std::string& b, int steps,
                            double* mass_drift_b) {
   return velocity_difference(tutorial, BackendOptions{a, 2, 0}, BackendOptions{b, 2, 0}, steps, mass_drift_b);
+}
+
+// The first 10 steps (2 ms) of the 3D dam break's collapse at dp = 0.02 (25 k particles; CFL 0.2). Its
+// pressure waves amplify a difference of float round-off (cpu-float, x order against arrival order:
+// 1.6e-8 after 1 step, 1.8e-7 after 20, 5.2e-6 after 50, 8.1e-5 after 200), so a longer run could not
+// tell a missed pair from round-off.
+double dambreak3d_difference(const BackendOptions& a, const BackendOptions& b, double* mass_drift_b) {
+  return velocity_difference(source_root() / "bench" / "dambreak3d", {"particles.dp=0.02", "time.dt=2e-4"}, a, b, 10,
+                             mass_drift_b);
 }
 
 }  // namespace
@@ -86,6 +102,34 @@ TEST(BackendAgreement, CpuFloatLoopVariantsGiveThePlainLoopsState) {
   const double diff = velocity_difference("poiseuille", plain, ordered, 200, &drift);
   std::printf("    cpu-float in x order vs arrival order after 200 steps: relative L2 difference of v %.3e\n", diff);
   EXPECT_LT(diff, 1e-5);
+  EXPECT_EQ(drift, 0.0);
+}
+
+// The 3D sweeps: the x-ordered walk (the CUDA backend's default in 3D) against arrival order on the CPU,
+// and the CUDA backend against the CPU's float path, on the 3D dam break.
+TEST(BackendAgreement, CpuFloatXOrderIn3D) {
+  BackendOptions plain{"cpu-float", 2, 0}, ordered = plain;
+  plain.x_order = false;
+  ordered.x_order = true;
+  double drift = 0;
+  const double diff = dambreak3d_difference(plain, ordered, &drift);
+  std::printf(
+      "    3D dam break, cpu-float in x order vs arrival order after 10 steps: relative L2 difference of v "
+      "%.3e\n",
+      diff);
+  EXPECT_LT(diff, 1e-6);
+  EXPECT_EQ(drift, 0.0);
+}
+
+TEST(BackendAgreement, CudaMatchesCpuFloatIn3D) {
+  if (!device_usable("cuda")) GTEST_SKIP() << "no CUDA GPU";
+  double drift = 0;
+  const double diff = dambreak3d_difference(BackendOptions{"cpu-float", 2, 0}, BackendOptions{"cuda", 2, 0}, &drift);
+  std::printf(
+      "    3D dam break, cuda (cells in x order) vs cpu-float after 10 steps: relative L2 difference of v "
+      "%.3e, mass drift %.1e\n",
+      diff, drift);
+  EXPECT_LT(diff, 1e-6);
   EXPECT_EQ(drift, 0.0);
 }
 

@@ -39,11 +39,13 @@ constexpr int kCudaReach = 2;
 // under the variant's name (neighbours/neighbour_loop.hpp says why they are compiled only on request).
 std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, int reach, SweepOptions sweep) {
   if (reach == 0) reach = kCudaReach;
+  // The x-ordered walk where it was faster (neighbours/neighbour_loop.hpp): in 3D.
+  if (!sweep.x_order) sweep.x_order = setup.dim == 3;
 #ifndef POROSPH_GPU_X_ORDER_SWEEP
-  if (sweep.x_order)
+  if (*sweep.x_order && setup.dim == 2)
     throw std::invalid_argument(
-        "--x-order: this CUDA build's sweeps walk whole rows; build with "
-        "-DPOROSPH_GPU_X_ORDER_SWEEP=ON for the x-ordered walk");
+        "--x-order: this CUDA build's 2D sweeps walk whole rows; build with "
+        "-DPOROSPH_GPU_X_ORDER_SWEEP=ON for the x-ordered walk in 2D");
 #endif
 #ifndef POROSPH_GPU_ROW_MASK_SWEEP
   if (sweep.row_masks)
@@ -54,7 +56,8 @@ std::unique_ptr<Backend> make_cuda_backend(const PhysicsSetup& setup, int gpu, i
   auto exec = std::make_unique<CudaExec>(gpu);
   cudaDeviceProp prop{};
   cuda_check(cudaGetDeviceProperties(&prop, gpu), "cudaGetDeviceProperties");
-  const std::string desc = std::string("cuda (") + prop.name + ", float)";
+  const std::string desc =
+      std::string("cuda (") + prop.name + ", float" + (*sweep.x_order ? ", cells in x order" : "") + ")";
   using R = float;
   if (setup.dim == 2)
     return std::make_unique<StepperBackend<2, R, CudaExec>>(std::move(exec), setup, desc, reach, true, sweep);
