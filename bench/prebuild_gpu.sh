@@ -10,26 +10,29 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=$(realpath -m "${1:-$root/.gpu}")
 cd "$root"
+# shellcheck source=bench/gpu_targets.sh
+. bench/gpu_targets.sh
 common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPOROSPH_ENABLE_GMSH=OFF
   "-DCMAKE_EXE_LINKER_FLAGS=-static-libstdc++ -static-libgcc")
 jobs=$(nproc)
 echo "prebuild: default build (build-gpu)"
 cmake -S . -B build-gpu "${common[@]}" >/dev/null
-cmake --build build-gpu -j "$jobs" --target porosph-bench gpu-roofline validation_tests multiphase_tests \
-  gpu_unit_tests porosph
+cmake --build build-gpu -j "$jobs" --target "${gpu_targets[@]}"
 echo "prebuild: variant sweeps (build-gpu-variants)"
-cmake -S . -B build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF -DPOROSPH_GPU_X_ORDER_SWEEP=ON \
-  -DPOROSPH_GPU_ROW_MASK_SWEEP=ON >/dev/null
+cmake -S . -B build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF "${gpu_variant_options[@]}" >/dev/null
 cmake --build build-gpu-variants -j "$jobs" --target porosph-bench
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
 mkdir -p "$stage/variants"
-cp build-gpu/bench/porosph-bench build-gpu/bench/gpu-roofline build-gpu/tests/validation_tests \
-  build-gpu/tests/multiphase_tests build-gpu/tests/gpu_unit_tests build-gpu/solver/porosph "$stage/"
+for t in "${gpu_targets[@]}"; do
+  f=$(find build-gpu/bench build-gpu/tests build-gpu/solver -maxdepth 1 -type f -name "$t")
+  [ -n "$f" ] || { echo "prebuild: no $t in build-gpu" >&2; exit 1; }
+  cp "$f" "$stage/"
+done
 cp build-gpu-variants/bench/porosph-bench "$stage/variants/"
 gomp=$(ldd build-gpu/bench/porosph-bench | awk '/libgomp/ {print $3}')
 [ -n "$gomp" ] && cp "$gomp" "$stage/" && cp "$gomp" "$stage/variants/"
-strip "$stage"/porosph-bench "$stage"/gpu-roofline "$stage"/*_tests "$stage"/porosph "$stage"/variants/porosph-bench
+strip "${gpu_targets[@]/#/$stage/}" "$stage"/variants/porosph-bench
 git rev-parse --short HEAD >"$stage/COMMIT"
 git diff --quiet HEAD || echo "+ uncommitted changes" >>"$stage/COMMIT"
 mkdir -p "$dir"

@@ -11,6 +11,8 @@ out=${OUT:-$root/gpu-logs}
 mkdir -p "$out"
 cd "$root"
 export POROSPH_SOURCE_DIR="$root"
+# shellcheck source=bench/gpu_targets.sh
+. "$root/bench/gpu_targets.sh"
 log() { echo "== $* ($(date +%T))" | tee -a "$out/summary.txt"; }
 nvidia-smi --query-gpu=name,memory.total,clocks.max.sm,driver_version --format=csv | tee -a "$out/summary.txt"
 build=${BUILD:-build-gpu}
@@ -25,8 +27,14 @@ if [ -n "${PREBUILT_TAR:-}" ]; then
   rm -rf "$PREBUILT" && mkdir -p "$PREBUILT" && tar -xJf "$PREBUILT_TAR" -C "$PREBUILT" &&
     PREBUILT_VARIANTS=$PREBUILT/variants && log "unpacked $PREBUILT_TAR (commit $(head -1 "$PREBUILT/COMMIT" 2>/dev/null))"
 fi
-# PREBUILT=DIR: binaries built elsewhere for sm_90 (saves the build's device time); used if they start.
-if [ -n "${PREBUILT:-}" ] && LD_LIBRARY_PATH="$PREBUILT" "$PREBUILT/validation_tests" --gtest_list_tests >/dev/null 2>&1; then
+# PREBUILT=DIR: binaries built elsewhere for sm_90 (saves the build's device time); used if every target
+# is there and the tests start.
+prebuilt_complete() {
+  local t
+  for t in "${gpu_targets[@]}"; do [ -x "$PREBUILT/$t" ] || { log "prebuilt: no $PREBUILT/$t"; return 1; }; done
+  LD_LIBRARY_PATH="$PREBUILT" "$PREBUILT/validation_tests" --gtest_list_tests >/dev/null 2>&1
+}
+if [ -n "${PREBUILT:-}" ] && prebuilt_complete; then
   export LD_LIBRARY_PATH="$PREBUILT${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
   tests_bin="$PREBUILT/validation_tests" bench="$PREBUILT/porosph-bench" roofline="$PREBUILT/gpu-roofline"
   mp_tests_bin="$PREBUILT/multiphase_tests" porosph="$PREBUILT/porosph"
@@ -45,10 +53,15 @@ cmake_build() {
 }
 if [ "${SKIP_BUILD:-0}" != 1 ]; then
   log build
-  cmake_build "$build" "$out/build.log" "" porosph-bench gpu-roofline validation_tests multiphase_tests porosph \
-    gpu_unit_tests || exit 1
+  cmake_build "$build" "$out/build.log" "" "${gpu_targets[@]}" || exit 1
 fi
 case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
+
+# timed COMMAND...: one benchmark run (COMMAND: porosph-bench, a case and its options, perhaps behind
+# timeout) with the protocol of bench/RESULTS.md, 200 timed steps (STEPS) after 20 warm-up, its output
+# into the summary; timed_tail the same, its last four lines only (throughput, memory, stages).
+timed() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"; }
+timed_tail() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tail -4 | tee -a "$out/summary.txt"; }
 
 # A validation test log's verdicts and the figures it prints, into the summary.
 validation_lines() {
@@ -76,7 +89,7 @@ gpu_tests() {
 part_quick() {
   b() {
     log "$*"
-    timeout 60 "$bench" "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+    timed timeout 60 "$bench" "$@"
   }
   b bench/dambreak3d --set particles.dp=0.0035
   b bench/dambreak3d --set particles.dp=0.0035 --no-x-order
@@ -139,26 +152,22 @@ part_bench() {
   # the sweep variants and the 2D cases first, the spacings last (the finest takes longest to set up)
   for r in ${BENCH_REACHES:-1 2}; do
     log "dambreak3d dp=0.0035 --reach $r --no-cull (every adjacent cell, also those beyond reach)"
-    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
-      --no-cull 2>&1 | tee -a "$out/summary.txt"
+    timed "$bench" bench/dambreak3d --set particles.dp=0.0035 --reach $r --no-cull
     [ "${CELL_BY_CELL:-1}" = 1 ] || continue
     log "dambreak3d dp=0.0035 --reach $r --cell-by-cell (the sweep before rows)"
-    "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 --reach $r \
-      --cell-by-cell 2>&1 | tee -a "$out/summary.txt"
+    timed "$bench" bench/dambreak3d --set particles.dp=0.0035 --reach $r --cell-by-cell
   done
   for r in 1 2; do
     log "porous_channel2d --reach $r"
-    "$bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 --reach $r 2>&1 |
-      tee -a "$out/summary.txt"
+    timed "$bench" bench/porous_channel2d --reach $r
   done
   log dambreak2d
-  "$bench" bench/dambreak2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"
+  timed "$bench" bench/dambreak2d
   # cells of one support (reach 1) and of half a support (reach 2) at each spacing
   for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
     for r in ${BENCH_REACHES:-1 2}; do
       log "dambreak3d dp=$dp --reach $r"
-      "$bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=$dp --reach $r 2>&1 |
-        tee -a "$out/summary.txt"
+      timed "$bench" bench/dambreak3d --set particles.dp=$dp --reach $r
     done
   done
 }
@@ -169,12 +178,10 @@ part_baseline() {
   [ -x "${BASELINE:-}/porosph-bench" ] || { echo "baseline: no BASELINE/porosph-bench" | tee -a "$out/summary.txt"; return; }
   for r in 1 2; do
     log "baseline ($BASELINE) dambreak3d dp=0.0035 --reach $r"
-    LD_LIBRARY_PATH="$BASELINE" "$BASELINE/porosph-bench" bench/dambreak3d --device cuda --steps "${STEPS:-200}" \
-      --warmup 20 --set particles.dp=0.0035 --reach $r 2>&1 | tee -a "$out/summary.txt"
+    LD_LIBRARY_PATH="$BASELINE" timed "$BASELINE/porosph-bench" bench/dambreak3d --set particles.dp=0.0035 --reach $r
   done
   log "baseline ($BASELINE) porous_channel2d"
-  LD_LIBRARY_PATH="$BASELINE" "$BASELINE/porosph-bench" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" \
-    --warmup 20 2>&1 | tee -a "$out/summary.txt"
+  LD_LIBRARY_PATH="$BASELINE" timed "$BASELINE/porosph-bench" bench/porous_channel2d
 }
 
 # The batched fluid and wall sweeps (CMake option POROSPH_GPU_BATCHED_SWEEP) against this build, on the
@@ -193,10 +200,9 @@ part_batched() {
   for round in 1 2; do
     for b in "$bench" "$(bin porosph-bench)"; do
       log "round $round: $b dambreak3d dp=0.0035"
-      "$b" bench/dambreak3d --device cuda --steps "${STEPS:-200}" --warmup 20 --set particles.dp=0.0035 2>&1 |
-        tail -4 | tee -a "$out/summary.txt"
+      timed_tail "$b" bench/dambreak3d --set particles.dp=0.0035
       log "round $round: $b porous_channel2d"
-      "$b" bench/porous_channel2d --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tail -4 | tee -a "$out/summary.txt"
+      timed_tail "$b" bench/porous_channel2d
     done
   done
 }
@@ -211,8 +217,7 @@ part_variants() {
   if [ -z "$vb" ]; then
     vb=${VARIANTS_BUILD:-build-gpu-variants}
     log "build (x-order and row-mask sweeps)"
-    cmake_build "$vb" "$out/build-variants.log" "-DPOROSPH_GPU_X_ORDER_SWEEP=ON -DPOROSPH_GPU_ROW_MASK_SWEEP=ON" \
-      porosph-bench || return
+    cmake_build "$vb" "$out/build-variants.log" "${gpu_variant_options[*]}" porosph-bench || return
     vb=$vb/bench
   fi
   for round in 1 2; do
@@ -221,7 +226,7 @@ part_variants() {
       for v in "$bench|" "$bench|--no-x-order" "$vb/porosph-bench|--no-x-order" "$vb/porosph-bench|--x-order" \
         "$vb/porosph-bench|--row-masks --no-x-order"; do
         log "round $round: ${v%%|*} $c ${v#*|}"
-        ${v%%|*} $c --device cuda --steps "${STEPS:-200}" --warmup 20 ${v#*|} 2>&1 | tail -4 | tee -a "$out/summary.txt"
+        timed_tail ${v%%|*} $c ${v#*|}
       done
     done
   done
