@@ -213,6 +213,8 @@ part_batched() {
 # default sweeps (cells in x order in 3D) and its plain loop, alternating, twice, on the 3D dam break at
 # dp = 0.0035 and the 2D porous channel.
 part_variants() {
+  # shellcheck source=bench/gpu_targets.sh
+  . "$root/bench/gpu_targets.sh"  # arrays are not exported to a part run under its time limit
   local vb=${PREBUILT_VARIANTS:-}
   if [ -z "$vb" ]; then
     vb=${VARIANTS_BUILD:-build-gpu-variants}
@@ -281,7 +283,7 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit_var="TIME_$part"
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
-    export -f log cmake_build validation_lines gpu_tests "part_$part"
+    export -f log cmake_build timed timed_tail validation_lines gpu_tests "part_$part"
     export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD \
       PREBUILT_VARIANTS VARIANTS_BUILD
     # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed
