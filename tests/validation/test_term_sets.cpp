@@ -49,8 +49,17 @@ void relative_difference(const ParticleSet& a, const ParticleSet& b, Base base, 
 struct Differences {
   double run_v, run_rho;          // of v and rho - rho0 after the steps, each sweep from the start
   double probe_v, probe_rho;      // of the changes of v and rho in one probe step from the same state
-  double control_v, control_rho;  // the probe's, the generic sweep's without one of the case's terms
+  double control_v, control_rho;  // the probe's, the generic sweep's without its dissipation terms
 };
+
+// The control's physics: the dam break without its artificial viscosity and density diffusion,
+// Poiseuille without its viscosity.
+PhysicsSetup without_dissipation(PhysicsSetup p) {
+  p.artificial_alpha = 0;
+  p.density_diffusion = DensityDiffusion::none;
+  p.laminar = false;
+  return p;
+}
 
 std::unique_ptr<Backend> backend(const PhysicsSetup& physics, const std::string& device, bool generic) {
   BackendOptions opt{device, 2, 0};
@@ -63,9 +72,8 @@ std::unique_ptr<Backend> backend(const PhysicsSetup& physics, const std::string&
 // rates under Verlet) stand far above the last bit of the stored v and rho: it compares the two sweeps'
 // rates at a developed state, which the runs from the start cannot do in float, where a free surface
 // amplifies a difference of round-off over the steps. The control is the probe step of the generic
-// sweep with one of the case's terms switched off (drop), which the tolerance must tell apart.
-template <class Drop>
-Differences differences(const CaseRun& c, const std::string& device, Drop drop) {
+// sweep without the dissipation terms, which the tolerance must tell apart.
+Differences differences(const CaseRun& c, const std::string& device) {
   const CaseConfig cfg = read_case(c.dir, c.overrides);
   EXPECT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics)), c.set);
   const ParticleSet ps = build_particles(cfg);
@@ -81,8 +89,7 @@ Differences differences(const CaseRun& c, const std::string& device, Drop drop) 
     be->download(out[k]);
     if (k == 1) developed = be->save_state();
   }
-  PhysicsSetup dropped = cfg.physics;
-  drop(dropped);
+  const PhysicsSetup dropped = without_dissipation(cfg.physics);
   for (int k = 0; k < 3; ++k) {
     auto be = backend(k < 2 ? cfg.physics : dropped, device, k > 0);
     be->upload(ps);
@@ -121,20 +128,13 @@ TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
        1e-4,
        TermSet::viscous},
   };
-  // The controls: the dam break without its artificial viscosity and density diffusion, Poiseuille
-  // without its viscosity.
-  const auto drop_dissipation = [](PhysicsSetup& p) {
-    p.artificial_alpha = 0;
-    p.density_diffusion = DensityDiffusion::none;
-    p.laminar = false;
-  };
   // The same operations in the same order on the CPU: the same rates, and the same state after the steps
   // from the start. The GPU build (fast math) may contract and round them differently in the two sweeps:
   // rates equal to float round-off, but after 1000 steps of the dam break, whose free surface amplifies
   // round-off, v differs by 2.7e-5 and rho - rho0 by 2.8e-3 (H100), so only the CPU's runs are compared.
   const double tol = device() == "cpu" ? 1e-13 : 1e-5;
   for (const CaseRun& run : runs) {
-    const Differences d = differences(run, device(), drop_dissipation);
+    const Differences d = differences(run, device());
     std::printf(
         "    %s: fixed set vs generic sweep, relative L2 difference after %d steps of v %.2e, of rho - rho0 "
         "%.2e; of a probe step's changes of v %.2e, of rho %.2e (control without dissipation: %.2e, %.2e)\n",
