@@ -10,11 +10,22 @@ enum class PressureForm : int {
   colagrossi = 1,  // Colagrossi & Landrini 2003: -m_j (P_i + P_j)/(rho_i rho_j) grad_i W_ij
 };
 
+// What the pressure pair needs of particle i, made once per particle: P_i/rho_i^2 inside the pair
+// function cost every pair a reciprocal on the GPU, which nvcc did not move out of the neighbour loop.
+template <class Real>
+struct PressureOfI {
+  Real p, rho, p_over_rho2;
+};
+template <class Real>
+PSPH_HD PressureOfI<Real> pressure_of_i(Real p_i, Real rho_i) {
+  return {p_i, rho_i, p_i / (rho_i * rho_i)};
+}
+
 // Coefficient of grad_i W_ij (already negative for repulsion).
 template <class Real>
-PSPH_HD Real pressure_pair(PressureForm form, Real m_j, Real p_i, Real p_j, Real rho_i, Real rho_j) {
-  if (form == PressureForm::colagrossi) return -m_j * (p_i + p_j) / (rho_i * rho_j);
-  return -m_j * (p_i / (rho_i * rho_i) + p_j / (rho_j * rho_j));
+PSPH_HD Real pressure_pair(PressureForm form, Real m_j, const PressureOfI<Real>& i, Real p_j, Real rho_j) {
+  if (form == PressureForm::colagrossi) return -m_j * (i.p + p_j) / (i.rho * rho_j);
+  return -m_j * (i.p_over_rho2 + p_j / (rho_j * rho_j));
 }
 
 // Morris, Fox & Zhu 1997, eq. (8), with mu = rho nu per particle:
@@ -51,8 +62,10 @@ PSPH_HD Real driving_pressure_coefficient(Real rho_i) {
 template <class Real>
 PSPH_HD Real artificial_viscosity_pair(Real alpha, Real h, Real m_j, Real c_i, Real c_j, Real rho_i, Real rho_j,
                                        Real v_dot_r, Real r2, Real eta2) {
-  if (v_dot_r >= Real(0)) return Real(0);
-  const Real mu = h * v_dot_r / (r2 + eta2);
+  // Zero for receding pairs by a select, not an early return: a warp whose lanes disagree would run
+  // both sides of the branch and reconverge.
+  const Real approach = v_dot_r < Real(0) ? v_dot_r : Real(0);
+  const Real mu = h * approach / (r2 + eta2);
   const Real pi_ij = -alpha * Real(0.5) * (c_i + c_j) * mu / (Real(0.5) * (rho_i + rho_j));
   return -m_j * pi_ij;
 }

@@ -37,6 +37,7 @@ struct PairTerms {
   const PhaseParams<Real>& ph_i;
   V vi;
   Real rho_i, p_i, c_i, mu_i, h_i, inv_m_i;
+  PressureOfI<Real> pressure_i;
 
   static constexpr bool kMultiphase = switches_of(T).multiphase, kFixed = switches_of(T).fixed;
   PSPH_HD bool variable_h() const { return kMultiphase && s.mp.variable_h; }
@@ -64,6 +65,7 @@ struct PairTerms {
     mu_i = rho_i * ph_i.nu;
     h_i = variable_h() ? p.hsml[i] : s.h;
     inv_m_i = pairwise() ? Real(1) / p.mass[i] : Real(0);
+    pressure_i = pressure_of_i(p_i, rho_i);
   }
 
   PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const {
@@ -94,9 +96,11 @@ struct PairTerms {
     const V vj = nb.fluid ? nb.v : s.group[Tag::group(nb.tag)].velocity;
     drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
-    if (nb.fluid && flow().molteni && phase_of(nb.tag) == phase_i) {
+    // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
+    if (flow().molteni) {
       const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
-      drho += density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
+      const Real dd = density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
+      drho += nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
     }
   }
 
@@ -107,7 +111,7 @@ struct PairTerms {
     const PhaseParams<Real>& ph_j = nb.fluid ? s.phase[phase_of(nb.tag)] : ph_i;
     const Real m_j = nb.m, rho_j = nb.rho;
     const V vij = vi - nb.v;  // a wall carries its ghost velocity here
-    Real coef = pressure_pair(flow().pressure, m_j, p_i, nb.p, rho_i, rho_j);
+    Real coef = pressure_pair(flow().pressure, m_j, pressure_i, nb.p, rho_j);
     if (flow().artificial)
       coef += artificial_viscosity_pair(s.artificial_alpha, k.w.h, m_j, c_i, ph_j.eos.c0, rho_i, rho_j, dot(vij, rij),
                                         r2, k.eta2);

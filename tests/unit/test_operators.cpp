@@ -52,7 +52,8 @@ TEST(Operators, PressurePairConservesMomentum) {
   // grad_j W_ji = -grad_i W_ij: the sum vanishes when m_i coef_ij = m_j coef_ji.
   for (auto form : {PressureForm::symmetric, PressureForm::colagrossi}) {
     const double mi = 2.0, mj = 3.0, pi = 10, pj = -4, ri = 1000, rj = 998;
-    EXPECT_NEAR(mi * pressure_pair(form, mj, pi, pj, ri, rj), mj * pressure_pair(form, mi, pj, pi, rj, ri), 1e-12);
+    EXPECT_NEAR(mi * pressure_pair(form, mj, pressure_of_i(pi, ri), pj, rj),
+                mj * pressure_pair(form, mi, pressure_of_i(pj, rj), pi, ri), 1e-12);
   }
 }
 
