@@ -36,8 +36,8 @@ struct PairTerms {
   uint32_t i, phase_i;
   const PhaseParams<Real>& ph_i;
   V vi;
-  Real rho_i, p_i, c_i, mu_i, h_i, inv_m_i;
-  PressureOfI<Real> pressure_i;
+  Real rho_i, c_i, mu_i, h_i, inv_m_i;
+  PressureOfI<Real> pressure_i;  // P_i with rho_i
 
   static constexpr bool kMultiphase = switches_of(T).multiphase, kFixed = switches_of(T).fixed;
   PSPH_HD bool variable_h() const { return kMultiphase && s.mp.variable_h; }
@@ -59,13 +59,12 @@ struct PairTerms {
       : p(p_), s(s_), i(i_), phase_i(phase_of(p_.tag[i_])), ph_i(s_.phase[phase_i]) {
     const Lanes4<Real> vp = p.vp[i];
     vi = vp.template head<D>();
-    p_i = vp.c[3];
     rho_i = p.rho(i);
+    pressure_i = pressure_of_i(vp.c[3], rho_i);
     c_i = ph_i.eos.c0;
     mu_i = rho_i * ph_i.nu;
     h_i = variable_h() ? p.hsml[i] : s.h;
     inv_m_i = pairwise() ? Real(1) / p.mass[i] : Real(0);
-    pressure_i = pressure_of_i(p_i, rho_i);
   }
 
   PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const {
