@@ -30,10 +30,12 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
     p.phase[i].nu = static_cast<Real>(ph.nu);
   }
   p.n_groups = static_cast<int>(s.groups.size());
+  p.moving_walls = false;
   for (int g = 0; g < p.n_groups; ++g)
     for (int d = 0; d < D; ++d) {
       p.group[g].velocity[d] = static_cast<Real>(s.groups[g].velocity[d]);
       p.group[g].acceleration[d] = Real(0);
+      p.moving_walls = p.moving_walls || p.group[g].velocity[d] != Real(0);
     }
   for (int d = 0; d < D; ++d) p.gravity[d] = static_cast<Real>(s.gravity[d]);
   p.pressure_form = s.pressure_form;

@@ -91,9 +91,12 @@ struct PairTerms {
   // drho_i/dt contribution of neighbour nb at r_ij (r2 = |r_ij|^2, k.f: grad_i W_ij = k.f r_ij).
   PSPH_HD void continuity(const Neighbour<D, Real>& nb, const V& rij, Real r2, const PairKernel<D, Real>& k,
                           Real& drho) const {
-    // A wall enters with its prescribed velocity: no penetration, whatever its ghost velocity is.
-    const V vj = nb.fluid ? nb.v : s.group[Tag::group(nb.tag)].velocity;
-    drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * dot(vi - vj, rij);
+    // A wall enters with its prescribed velocity: no penetration, whatever its ghost velocity is. A fluid
+    // neighbour's v_ij . r_ij is the one of the momentum sums, which a fused sweep then computes once; a
+    // sweep built for walls at rest loads no wall velocity.
+    const V v_wall = flow().moving_walls ? s.group[Tag::group(nb.tag)].velocity : V::zero();
+    const Real v_dot_r = nb.fluid ? dot(vi - nb.v, rij) : dot(vi - v_wall, rij);
+    drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * v_dot_r;
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
     if (flow().molteni) {

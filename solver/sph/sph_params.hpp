@@ -33,6 +33,7 @@ struct SphParams {
   PhaseParams<Real> phase[kMaxPhases];
   int n_groups;
   WallGroupParams<D, Real> group[kMaxGroups];
+  bool moving_walls;  // some group's prescribed velocity is not zero
   Vec<Real, D> gravity;
 
   PressureForm pressure_form;

@@ -15,24 +15,28 @@ enum class TermSet : int {
   no_multiphase,  // no multiphase term (adaptive h, walls of several phases, harmonic viscosity, pairwise
                   // forces, shifting); the other switches from the case
   free_surface,   // one phase, no multiphase term, Monaghan pressure, standard continuity, artificial
-                  // viscosity and Molteni density diffusion; no laminar viscosity, no XSPH (dam breaks)
+                  // viscosity and Molteni density diffusion; no laminar viscosity, no XSPH, walls at
+                  // rest (dam breaks)
   viscous,        // one phase, no multiphase term, Monaghan pressure, standard continuity, laminar
-                  // viscosity; no artificial viscosity, no density diffusion, no XSPH (pore flow)
+                  // viscosity; no artificial viscosity, no density diffusion, no XSPH, walls at rest
+                  // (pore flow)
 };
 
-// The switches of the terms that every case may have (the multiphase ones aside).
+// The switches of the terms that every case may have (the multiphase ones aside), and whether a wall
+// moves (its prescribed velocity enters the continuity equation).
 struct FlowSwitches {
   bool laminar, artificial, xsph, molteni;
   PressureForm pressure;
   ContinuityForm continuity;
+  bool moving_walls;
   bool operator==(const FlowSwitches&) const = default;
 };
 
 // A case's flow switches, from its SphParams.
 template <int D, class Real>
 PSPH_HD FlowSwitches flow_switches(const SphParams<D, Real>& s) {
-  return {s.laminar,       s.artificial,     s.xsph, s.density_diffusion == DensityDiffusion::molteni,
-          s.pressure_form, s.continuity_form};
+  return {s.laminar,       s.artificial,      s.xsph,        s.density_diffusion == DensityDiffusion::molteni,
+          s.pressure_form, s.continuity_form, s.moving_walls};
 }
 
 // What a sweep built for a set knows of the case's switches.
@@ -47,15 +51,15 @@ PSPH_HD constexpr TermSwitches switches_of(TermSet t) {
   constexpr ContinuityForm std_c = ContinuityForm::standard;
   switch (t) {
     case TermSet::free_surface:
-      return {false, true, {false, true, false, true, mon, std_c}};
+      return {false, true, {false, true, false, true, mon, std_c, false}};
     case TermSet::viscous:
-      return {false, true, {true, false, false, false, mon, std_c}};
+      return {false, true, {true, false, false, false, mon, std_c, false}};
     case TermSet::no_multiphase:
-      return {false, false, {false, false, false, false, mon, std_c}};
+      return {false, false, {false, false, false, false, mon, std_c, false}};
     case TermSet::any:
       break;
   }
-  return {true, false, {false, false, false, false, mon, std_c}};
+  return {true, false, {false, false, false, false, mon, std_c, false}};
 }
 
 // Whether a case needs the multiphase terms of the fluid sweeps.
