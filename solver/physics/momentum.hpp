@@ -25,7 +25,10 @@ PSPH_HD PressureOfI<Real> pressure_of_i(Real p_i, Real rho_i) {
 template <class Real>
 PSPH_HD Real pressure_pair(PressureForm form, Real m_j, const PressureOfI<Real>& i, Real p_j, Real rho_j) {
   if (form == PressureForm::colagrossi) return -m_j * (i.p + p_j) / (i.rho * rho_j);
-  return -m_j * (i.p_over_rho2 + p_j / (rho_j * rho_j));
+  // P_j/rho_j^2 through 1/rho_j: on the GPU that reciprocal is also the density diffusion's m_j/rho_j, and
+  // the CPU still pays one division.
+  const Real inv_rho_j = Real(1) / rho_j;
+  return -m_j * (i.p_over_rho2 + p_j * inv_rho_j * inv_rho_j);
 }
 
 // Morris, Fox & Zhu 1997, eq. (8), with mu = rho nu per particle:
