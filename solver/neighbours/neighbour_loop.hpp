@@ -245,8 +245,9 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
 
 // With the particles of each cell in x order (CellGrid::x_bits): the candidates of every x-row that the
 // particle at rel can reach within sqrt(radius2), walked from its own column outwards, as visit(j, xj,
-// shift), xj being j's position slot. Along a row the particles come in increasing x (to within
-// x_slack), so each walk stops at the first one beyond the row's reach along x,
+// at), xj being j's position slot and at the particle as seen from j's cell (rel + shift), so that
+// r_ij = at - x_j: the shift is added once per cell, not once per candidate. Along a row the particles come in
+// increasing x (to within x_slack), so each walk stops at the first one beyond the row's reach along x,
 //   sqrt(radius2 - across2) + x_slack,
 // where cells of a whole reach each hold particles up to a cell width short of it: in 3D a quarter
 // fewer candidates than the row sweep with cells of half a support (bench/README.md). The forward walk
@@ -262,6 +263,8 @@ PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint
   const int nx = g.ncell[0];
   const bool px = g.periodic(0);
   for_each_adjacent_row(g, own_key, reach, [&](uint32_t row, int cx, Vec<Real, D> shift, int lo, int hi, Real across2) {
+    Vec<Real, D> at;
+    for (int d = 1; d < D; ++d) at[d] = rel[d] + shift[d];
     const Real along2 = limit2 - across2;
     const Real along = (along2 > Real(0) ? sqrt_of(along2) : Real(0)) + g.x_slack;
     for (int block = 0; block < blocks; ++block) {
@@ -271,16 +274,16 @@ PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint
       const auto forward = [&](uint32_t k, uint32_t j, uint32_t end, int dx) {
         if (j >= end) return true;
         uint32_t bound = read_only(cell_begin + k + 1);
-        shift[0] = cell_shift(g, 0, dx, 0);
+        at[0] = rel[0] + cell_shift(g, 0, dx, 0);
         for (; j < end; ++j) {
           while (j >= bound) {  // into the next non-empty cell
             ++dx, ++k;
-            shift[0] = cell_shift(g, 0, dx, 0);
+            at[0] = rel[0] + cell_shift(g, 0, dx, 0);
             bound = read_only(cell_begin + k + 1);
           }
           const auto& xj = read_only(xr + j);
-          if (rel[0] - xj.c[0] + shift[0] < -along) return false;
-          visit(j, xj, shift);
+          if (at[0] - xj.c[0] < -along) return false;
+          visit(j, xj, at);
         }
         return true;
       };
@@ -288,17 +291,17 @@ PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint
       const auto backward = [&](uint32_t k, uint32_t j, uint32_t begin, int dx) {
         if (j <= begin) return true;
         uint32_t bound = read_only(cell_begin + k);
-        shift[0] = cell_shift(g, 0, dx, 0);
+        at[0] = rel[0] + cell_shift(g, 0, dx, 0);
         while (j > begin) {
           --j;
           while (j < bound) {  // into the previous non-empty cell
             --dx, --k;
-            shift[0] = cell_shift(g, 0, dx, 0);
+            at[0] = rel[0] + cell_shift(g, 0, dx, 0);
             bound = read_only(cell_begin + k);
           }
           const auto& xj = read_only(xr + j);
-          if (rel[0] - xj.c[0] + shift[0] > along) return false;
-          visit(j, xj, shift);
+          if (at[0] - xj.c[0] > along) return false;
+          visit(j, xj, at);
         }
         return true;
       };
@@ -412,13 +415,6 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
                                        const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, uint32_t self,
                                        Visit&& visit, Candidates which = Candidates::fluid_and_walls) {
   using V = Vec<Real, D>;
-  const auto candidate = [&](uint32_t j, const Lanes4<Real>& xj, const V& shift) {
-    if (j == self) return;
-    V rij;
-    for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
-    const Real r2 = norm2(rij);
-    if (r2 < support2) visit(j, rij, r2, xj.c[3]);
-  };
   if constexpr (kRowMaskSweepCompiled) {
     if (g.row_masks && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
       for_each_neighbour_within_by_masks(g, cell_begin, own_key, xr, ri, support2, self, visit, which);
@@ -427,11 +423,25 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
   }
   if constexpr (kXOrderSweepCompiled<D>) {
     if (g.x_bits > 0 && support2 >= Real(0) && cell_relative_storage(g) && g.row_sweep) {
+      // The tests of distance and self combined without a short circuit: on the GPU one branch per
+      // candidate instead of two. (The CPU's loop below lost 9 % on the 2D dam break with it.)
       for_each_x_ordered_candidate(g, cell_begin, g.cell_of_sort_key(own_key), xr, ri, support2,
-                                   static_cast<int>(which), candidate);
+                                   static_cast<int>(which), [&](uint32_t j, const Lanes4<Real>& xj, const V& at) {
+                                     V rij;
+                                     for (int d = 0; d < D; ++d) rij[d] = at[d] - xj.c[d];
+                                     const Real r2 = norm2(rij);
+                                     if ((r2 < support2) & (j != self)) visit(j, rij, r2, xj.c[3]);
+                                   });
       return;
     }
   }
+  const auto candidate = [&](uint32_t j, const Lanes4<Real>& xj, const V& shift) {
+    if (j == self) return;
+    V rij;
+    for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
+    const Real r2 = norm2(rij);
+    if (r2 < support2) visit(j, rij, r2, xj.c[3]);
+  };
   for_each_neighbour(
       g, cell_begin, own_key, ri, support2, [&](uint32_t j, const V& shift) { candidate(j, read_only(xr + j), shift); },
       which);

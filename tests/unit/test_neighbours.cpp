@@ -173,11 +173,10 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
       for_each_x_ordered_candidate(grid, begin.data(), grid.cell_of_sort_key(key[i]), xr.data(), rel, support2,
                                    static_cast<int>(which),
-                                   [&](uint32_t j, const Lanes4<double>& xj, const Vec<double, D>& shift) {
+                                   [&](uint32_t j, const Lanes4<double>& xj, const Vec<double, D>& at) {
                                      if (which == Candidates::fluid_and_walls) ++candidates_ordered;
                                      double r2 = 0;
-                                     for (int d = 0; d < D; ++d)
-                                       r2 += (rel[d] - xj.c[d] + shift[d]) * (rel[d] - xj.c[d] + shift[d]);
+                                     for (int d = 0; d < D; ++d) r2 += (at[d] - xj.c[d]) * (at[d] - xj.c[d]);
                                      if (j != i && r2 < support2) {
                                        EXPECT_TRUE(walked.insert(j).second) << "neighbour " << j << " twice";
                                      }
