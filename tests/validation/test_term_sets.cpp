@@ -150,8 +150,8 @@ TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
 }
 POROSPH_ALL_BACKENDS(TermSets);
 
-// A case takes a fixed set only when every switch matches (walls at rest included); otherwise the most general sweep it
-// needs.
+// A case takes a fixed set only when every switch matches, walls at rest included; otherwise the most
+// general sweep it needs.
 TEST(TermSetOf, EverySwitchMustMatch) {
   const CaseConfig cfg = read_case(source_root() / "bench" / "dambreak2d", {});
   const auto set_of = [&](auto change) {
@@ -166,8 +166,8 @@ TEST(TermSetOf, EverySwitchMustMatch) {
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.pressure_form = PressureForm::colagrossi; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.continuity_form = ContinuityForm::colagrossi; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.phases.push_back(p.phases[0]); }), TermSet::any);  // walls of two phases
-  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.groups.at(0).velocity[1] = 0.1; }),
-            TermSet::no_multiphase);  // a moving wall
+  // a moving wall
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.groups.at(0).velocity[1] = 0.1; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.mp.shifting.coefficient = 0.5; }), TermSet::any);
   EXPECT_EQ(set_of([](PhysicsSetup& p) {
               p.artificial_alpha = 0;
