@@ -14,6 +14,8 @@
 
 namespace porosph {
 
+enum class TermSet : int;  // sph/term_set.hpp
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -29,6 +31,7 @@ class Backend {
   virtual size_t memory_bytes() const = 0;  // particle and neighbour-search storage held by the backend
   virtual StepperState save_state() = 0;    // everything a checkpoint needs, in the backend's order
   virtual void restore_state(const StepperState& s) = 0;
+  virtual TermSet term_set() const = 0;  // the terms the fluid sweeps are built for, for the uploaded particles
 };
 
 // Raised when a requested backend cannot run here (no GPU, built without CUDA).

@@ -29,6 +29,7 @@ class StepperBackend final : public Backend {
   size_t memory_bytes() const override { return exec_->allocated_bytes(); }
   StepperState save_state() override { return stepper_.save_state(); }
   void restore_state(const StepperState& s) override { stepper_.restore_state(s); }
+  TermSet term_set() const override { return stepper_.term_set(); }
 
  private:
   std::unique_ptr<Exec> exec_;

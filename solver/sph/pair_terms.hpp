@@ -15,7 +15,8 @@
 namespace porosph {
 
 // What a fluid particle's sums read of neighbour j, loaded once per pair: its density comes with its
-// position (for_each_neighbour_within), velocity and pressure in one slot, then tag and mass.
+// position (for_each_neighbour_within), velocity and pressure in one slot, then tag and mass (not in a
+// sweep built for a fixed set).
 template <int D, class Real>
 struct Neighbour {
   uint32_t tag;
@@ -38,6 +39,7 @@ struct PairTerms {
   V vi;
   Real rho_i, c_i, mu_i, h_i, inv_m_i;
   PressureOfI<Real> pressure_i;  // P_i with rho_i
+  uint32_t fluid_end;            // a fixed set's: the sorted particles before it are fluid, those after walls
 
   static constexpr bool kMultiphase = switches_of(T).multiphase, kFixed = switches_of(T).fixed;
   PSPH_HD bool variable_h() const { return kMultiphase && s.mp.variable_h; }
@@ -65,21 +67,23 @@ struct PairTerms {
     mu_i = rho_i * ph_i.nu;
     h_i = variable_h() ? p.hsml[i] : s.h;
     inv_m_i = pairwise() ? Real(1) / p.mass[i] : Real(0);
+    fluid_end = kFixed ? read_only(p.cell_begin + p.grid.total_cells) : 0u;
   }
 
   PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const {
     return pair_kernel(s, variable_h(), h_i, p.hsml, j, r2);
   }
 
-  // The state of neighbour j (rho_j from its position slot).
+  // The state of neighbour j (rho_j from its position slot). A fixed set needs no tag and no mass array:
+  // it has one phase and one mass (sph/term_set.hpp), and its walls sort after its fluid (CellGrid::sort_key).
   PSPH_HD Neighbour<D, Real> neighbour(uint32_t j, Real rho_j) const {
     Neighbour<D, Real> nb;
-    nb.tag = read_only(p.tag + j);
-    nb.fluid = Tag::is_fluid(nb.tag);
+    nb.tag = kFixed ? 0u : read_only(p.tag + j);
+    nb.fluid = kFixed ? j < fluid_end : Tag::is_fluid(nb.tag);
     const auto& vp = read_only(p.vp + j);
     nb.v = vp.template head<D>();
     nb.p = vp.c[3];
-    nb.m = read_only(p.mass + j);
+    nb.m = kFixed ? p.mass0 : read_only(p.mass + j);
     nb.rho = rho_j;
     if (!nb.fluid && multiphase_walls()) {
       const uint32_t phase_w = Tag::phase(nb.tag);

@@ -21,6 +21,7 @@ struct ParticleView {
   Real* shift[D];  // shifting displacement per unit time (null unless shifting is on)
   Real* hsml;      // smoothing length (null unless it is adaptive)
   Real* mass;
+  Real mass0 = Real(0);        // every particle's mass where all are one and stay so, else 0 (sph/term_set.hpp)
   Real* ref_volume;            // V0 = m/rho0, constant per particle, when a species is miscible (else null: phase rho0)
   uint32_t* tag;               // Tag: kind, phase, group
   uint32_t* key;               // cell key (sorted)

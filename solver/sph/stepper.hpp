@@ -1,6 +1,7 @@
 #pragma once
 // The SPH time step, written once for every backend. An Exec (OmpExec, CudaExec) supplies memory,
 // parallel loops, reductions and the cell sort; the functors in this folder supply the physics.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -40,6 +41,8 @@ class Stepper {
   void set_params(const SphParams<D, Real>& params) { params_ = params; }
   const SphParams<D, Real>& params() const { return params_; }
   uint32_t size() const { return n_; }
+  // The terms the fluid sweeps are built for: a fixed set only for particles of one mass (sph/term_set.hpp).
+  TermSet term_set() const { return term_set_of(params_, fixed_terms_ && mass0_ > Real(0)); }
 
   // Uploads particles (any order).
   void upload(const ParticleSet& ps) {
@@ -80,6 +83,7 @@ class Stepper {
     exec_.upload(id_, ps.id.data(), n_);
     if (params_.mp.variable_h) exec_.fill(hsml_, n_, params_.h);
     species_.upload(ps, params_);
+    set_mass0(tmp.data());
     verlet_count_ = 0;
     bin();
     last_stats_ = compute_stats();  // dv/dt is still zero
@@ -200,6 +204,9 @@ class Stepper {
     std::memcpy(&last_stats_, stats->bytes.data(), sizeof(StepStats));
     if (used + 1 != st.arrays.size())
       throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");
+    std::vector<Real> mass(n_);
+    std::memcpy(mass.data(), find("mass")->bytes.data(), mass.size() * sizeof(Real));
+    set_mass0(mass.data());
     bin();
     sort_and_permute();
   }
@@ -279,6 +286,7 @@ class Stepper {
     v.ad = ad_.data();
     v.hsml = params_.mp.variable_h ? hsml_.data() : nullptr;
     v.mass = mass_.data();
+    v.mass0 = mass0_;
     v.ref_volume = species_.ref_volume();
     v.tag = tag_.data();
     v.key = key_.data();
@@ -304,9 +312,7 @@ class Stepper {
   // A fluid sweep built for the case's terms (sph/term_set.hpp).
   template <template <int, class, TermSet> class Pass>
   void sweep() {
-    with_term_set(term_set_of(params_, fixed_terms_), [&](auto t) {
-      exec_.for_each(n_, Pass<D, Real, decltype(t)::value>{view(), params_});
-    });
+    with_term_set(term_set(), [&](auto t) { exec_.for_each(n_, Pass<D, Real, decltype(t)::value>{view(), params_}); });
   }
 
   StepStats compute_stats() {
@@ -386,6 +392,14 @@ class Stepper {
     species_.for_each_state_array(f);
   }
 
+  // ParticleView::mass0 from the masses just uploaded: one for all, unless a miscible species changes them
+  // (MiscibleUpdate).
+  void set_mass0(const Real* mass) {
+    const bool one =
+        n_ > 0 && !species_.ref_volume() && std::all_of(mass, mass + n_, [&](Real m) { return m == mass[0]; });
+    mass0_ = one ? mass[0] : Real(0);
+  }
+
   void lap(int stage = -1) {
     if (!timing_) return;
     exec_.synchronize();
@@ -419,6 +433,7 @@ class Stepper {
   Buf<Real> xsph_[D];          // XSPH (only when on)
   Buf<Real> shift_[D], hsml_;  // shifting, adaptive smoothing length (only when on)
   Buf<Real> mass_;
+  Real mass0_ = Real(0);  // ParticleView::mass0
   Buf<uint32_t> tag_, id_, key_, perm_, cell_begin_;
   StepStats last_stats_;
   SpeciesState<D, Real, Exec> species_;

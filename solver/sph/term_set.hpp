@@ -70,7 +70,8 @@ bool has_multiphase_terms(const SphParams<D, Real>& s) {
 }
 
 // The set a case's sweeps run with: the fixed set its switches match (fixed false: none), else the most
-// general one it needs.
+// general one it needs. A fixed set also assumes that every particle has the same mass, which stays
+// (ParticleView::mass0): the stepper asks for one only then.
 template <int D, class Real>
 TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true) {
   if (has_multiphase_terms(s)) return TermSet::any;

@@ -1,6 +1,7 @@
 // The fluid sweeps built for a fixed term set (sph/term_set.hpp) give the sums of the sweep that reads
 // every switch from the case: a dam break (free surface) and Poiseuille start-up (viscous) stepped with
-// each, on each backend. And a case takes a fixed set only when every switch matches.
+// each, on each backend. And a case takes a fixed set only when every switch matches and its particles
+// have one mass.
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -176,4 +177,23 @@ TEST(TermSetOf, EverySwitchMustMatch) {
             }),
             TermSet::viscous);
   EXPECT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics), false), TermSet::no_multiphase);
+}
+
+// A fixed set reads one mass for every particle (ParticleView::mass0): particles of two masses, uploaded
+// or restored from a checkpoint, run the generic sweep.
+TEST(TermSetOf, OneMassForAllParticles) {
+  const CaseConfig cfg = read_case(source_root() / "bench" / "dambreak2d", {"particles.dp=0.04"});
+  const ParticleSet one = build_particles(cfg);
+  ParticleSet two = one;
+  two.mass[0] *= 1.5;
+  auto be = backend(cfg.physics, "cpu", false);
+  be->upload(one);
+  EXPECT_EQ(be->term_set(), TermSet::free_surface);
+  be->upload(two);
+  EXPECT_EQ(be->term_set(), TermSet::no_multiphase);
+  const StepperState st = be->save_state();
+  be->upload(one);
+  EXPECT_EQ(be->term_set(), TermSet::free_surface);
+  be->restore_state(st);
+  EXPECT_EQ(be->term_set(), TermSet::no_multiphase);
 }
