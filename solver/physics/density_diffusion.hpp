@@ -8,10 +8,10 @@ namespace porosph {
 
 enum class DensityDiffusion : int { none = 0, molteni = 1 };
 
+// weight: laplacian_weight (physics/regularisation.hpp).
 template <class Real>
-PSPH_HD Real density_diffusion_pair(Real delta_h_c0, Real m_j, Real rho_i, Real rho_j, Real r_dot_gradw, Real r2,
-                                    Real eta2) {
-  return delta_h_c0 * Real(2) * (m_j / rho_j) * (rho_i - rho_j) * r_dot_gradw / regularised_r2(r2, eta2);
+PSPH_HD Real density_diffusion_pair(Real delta_h_c0, Real m_j, Real rho_i, Real rho_j, Real weight) {
+  return delta_h_c0 * Real(2) * (m_j / rho_j) * (rho_i - rho_j) * weight;
 }
 
 }  // namespace porosph

@@ -28,10 +28,10 @@ PSPH_HD Real pair_diffusivity(PairAverage avg, Real d_i, Real d_j) {
 }
 
 // The geometric factor shared by every species of one pair: V_j (r_ij . grad_i W_ij) / max(r_ij^2, eta^2)
-// (negative: C_i - C_j > 0 lowers C_i).
+// (negative: C_i - C_j > 0 lowers C_i); weight: laplacian_weight (physics/regularisation.hpp).
 template <class Real>
-PSPH_HD Real diffusion_pair_geometry(Real vol_j, Real r_dot_gradw, Real r2, Real eta2) {
-  return vol_j * r_dot_gradw / regularised_r2(r2, eta2);
+PSPH_HD Real diffusion_pair_geometry(Real vol_j, Real weight) {
+  return vol_j * weight;
 }
 
 // Pair contribution to dC_i/dt before the factor V_i / V0_i that the sum over j takes once.

@@ -32,13 +32,12 @@ PSPH_HD Real pressure_pair(PressureForm form, Real m_j, const PressureOfI<Real>&
 }
 
 // Morris, Fox & Zhu 1997, eq. (8), with mu = rho nu per particle:
-//   dv_i/dt += m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad_i W_ij) / (r_ij^2 + eta^2) v_ij
+//   dv_i/dt += m_j (mu_i + mu_j) / (rho_i rho_j) (r_ij . grad_i W_ij) / max(r_ij^2, eta^2) v_ij
 // For one phase this is the seed's 4 nu / (rho_i + rho_j) form to first order in the density spread.
-// Coefficient of v_ij.
+// Coefficient of v_ij; weight: laplacian_weight (physics/regularisation.hpp).
 template <class Real>
-PSPH_HD Real laminar_viscosity_pair(Real m_j, Real mu_i, Real mu_j, Real rho_i, Real rho_j, Real r_dot_gradw, Real r2,
-                                    Real eta2) {
-  return m_j * (mu_i + mu_j) / (rho_i * rho_j) * r_dot_gradw / regularised_r2(r2, eta2);
+PSPH_HD Real laminar_viscosity_pair(Real m_j, Real mu_i, Real mu_j, Real rho_i, Real rho_j, Real weight) {
+  return m_j * (mu_i + mu_j) / (rho_i * rho_j) * weight;
 }
 
 // Interface viscosity between particles of different viscosity: the Morris pair carries mu_i + mu_j,

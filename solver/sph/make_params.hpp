@@ -22,6 +22,7 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
   p.kernel = Wendland<D, Real>::make(static_cast<Real>(s.h));
   p.h = static_cast<Real>(s.h);
   p.eta2 = static_cast<Real>(s.eta2());
+  p.inv_eta2 = static_cast<Real>(1.0 / s.eta2());
   const double B = s.use_shared_B ? s.shared_B() : 0.0;
   p.n_phases = static_cast<int>(s.phases.size());
   for (int i = 0; i < p.n_phases; ++i) {

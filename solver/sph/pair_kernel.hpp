@@ -11,6 +11,7 @@ struct PairKernel {
   Wendland<D, Real> w;  // W and its gradient for this pair's h
   Real f;               // grad_i W_ij = f r_ij
   Real eta2;            // 0.01 h_ij^2, the regularisation of 1/r^2
+  Real inv_eta2;        // 1 / eta2
 };
 
 // variable_h: the case's s.mp.variable_h, or a constant false from a sweep built without it (PairTerms);
@@ -22,10 +23,12 @@ PSPH_HD PairKernel<D, Real> pair_kernel(const SphParams<D, Real>& s, bool variab
   if (!variable_h) {
     k.w = s.kernel;
     k.eta2 = s.eta2;
+    k.inv_eta2 = s.inv_eta2;
   } else {
     const Real h = pair_smoothing_length(h_i, read_only(hsml + j));
     k.w = Wendland<D, Real>::make(h);
     k.eta2 = Real(0.01) * h * h;
+    k.inv_eta2 = Real(100) * k.w.inv_h * k.w.inv_h;
   }
   k.f = k.w.f(r2);
   return k;

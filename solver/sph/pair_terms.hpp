@@ -105,7 +105,7 @@ struct PairTerms {
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
     if (flow().molteni) {
       const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
-      const Real dd = density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, r2 * k.f, r2, k.eta2);
+      const Real dd = density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, laplacian_weight(k.f, r2, k.inv_eta2));
       drho += nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
     }
   }
@@ -125,7 +125,7 @@ struct PairTerms {
     if (flow().laminar) {
       Real mu_a = mu_i, mu_b = rho_j * ph_j.nu;
       if (harmonic_viscosity()) mu_a = mu_b = porosph::harmonic_viscosity(mu_a, mu_b);
-      acc += vij * laminar_viscosity_pair(m_j, mu_a, mu_b, rho_i, rho_j, r2 * k.f, r2, k.eta2);
+      acc += vij * laminar_viscosity_pair(m_j, mu_a, mu_b, rho_i, rho_j, laplacian_weight(k.f, r2, k.inv_eta2));
     }
     if (flow().xsph && nb.fluid) xs -= vij * xsph_pair(s.xsph_eps, m_j, rho_i, rho_j, k.w.w(r2));
     if (pairwise()) {

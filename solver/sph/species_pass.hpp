@@ -59,8 +59,8 @@ struct SpeciesStage {
                                   const bool wall = !Tag::is_fluid(tj);
                                   const uint32_t fixed = wall ? sp.wall_fixed[Tag::group(tj)] : ~0u;
                                   if (!fixed) return;  // zero flux through this wall
-                                  const Real g = diffusion_pair_geometry(read_only(p.mass + j) / rho_j,
-                                                                         r2 * s.kernel.f(r2), r2, s.eta2);
+                                  const Real g = diffusion_pair_geometry(
+                                      read_only(p.mass + j) / rho_j, laplacian_weight(s.kernel.f(r2), r2, s.inv_eta2));
                                   const uint32_t ph_j = Tag::phase(tj);
                                   PSPH_UNROLL
                                   for (int k = 0; k < kMaxSpecies; ++k) {

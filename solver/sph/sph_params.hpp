@@ -27,7 +27,7 @@ struct WallGroupParams {
 template <int D, class Real>
 struct SphParams {
   Wendland<D, Real> kernel;
-  Real h, eta2;
+  Real h, eta2, inv_eta2;
   Real search2;  // squared neighbour search radius: kernel.support2, or (2 h_max)^2 with variable h
   int n_phases;
   PhaseParams<Real> phase[kMaxPhases];

@@ -3,6 +3,7 @@
 // and the Adami wall pressure reproduces a hydrostatic field.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/density_diffusion.hpp"
@@ -29,7 +30,7 @@ double lattice_laplacian_of_y2(double h_over_dp) {
       const double f = k.f(r2);
       if (f == 0) continue;
       const double vij = 0.0 - (j * dp) * (j * dp);
-      lap += laminar_viscosity_pair(dp * dp, 1.0, 1.0, 1.0, 1.0, r2 * f, r2, eta2) * vij;
+      lap += laminar_viscosity_pair(dp * dp, 1.0, 1.0, 1.0, 1.0, laplacian_weight(f, r2, 1.0 / eta2)) * vij;
     }
   return lap;
 }
@@ -42,9 +43,12 @@ TEST(Operators, ViscousTermIsALaplacianOnALattice) {
   EXPECT_NEAR(lattice_laplacian_of_y2(1.5), 2.0, 0.01);
 }
 
+// The weight (r . grad W) / max(r^2, eta^2), f r = grad W: f above eta, f r^2/eta^2 below.
 TEST(Operators, RegularisationOnlyActsBelowEta) {
-  EXPECT_DOUBLE_EQ(regularised_r2(4.0, 0.01), 4.0);
-  EXPECT_DOUBLE_EQ(regularised_r2(1e-6, 0.01), 0.01);
+  const double f = -3.0, eta2 = 0.01;
+  for (const double r2 : {4.0, 0.0101, 0.0099, 1e-6})
+    EXPECT_NEAR(laplacian_weight(f, r2, 1.0 / eta2), r2 * f / std::max(r2, eta2), 1e-15 * std::abs(f)) << r2;
+  EXPECT_EQ(laplacian_weight(f, 4.0, 1.0 / eta2), f);
 }
 
 TEST(Operators, PressurePairConservesMomentum) {
@@ -73,7 +77,7 @@ TEST(Operators, DensityDiffusionIsALaplacian) {
       if (!i && !j) continue;
       const double rx = -i, ry = -j, r2 = rx * rx + ry * ry, f = k.f(r2);
       const double rho_j = 1.0 + j * j * dp * dp;  // rho = 1 + y^2
-      s += density_diffusion_pair(1.0, dp * dp * rho_j, 1.0, rho_j, r2 * f, r2, eta2);
+      s += density_diffusion_pair(1.0, dp * dp * rho_j, 1.0, rho_j, laplacian_weight(f, r2, 1.0 / eta2));
     }
   EXPECT_NEAR(s, 2.0, 0.01);
 }

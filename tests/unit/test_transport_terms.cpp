@@ -3,6 +3,7 @@
 // time-step limits and the bound on the SPH Laplacian's largest eigenvalue that the limit relies on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "physics/diffusion.hpp"
@@ -28,7 +29,7 @@ double lattice_rate(double h_over_dp, PairAverage avg, double d, C conc) {
       if (!i && !j) continue;
       const double r2 = i * i + j * j, f = k.f(r2);
       if (f == 0) continue;
-      const double g = diffusion_pair_geometry(1.0, r2 * f, r2, eta2);
+      const double g = diffusion_pair_geometry(1.0, laplacian_weight(f, r2, 1.0 / eta2));
       rate += diffusion_pair(pair_diffusivity(avg, d, d), g, conc(0.0, 0.0), conc(double(i), double(j)));
     }
   return rate;
@@ -51,10 +52,10 @@ TEST(TransportTerms, DiffusionConservesTheAmountPairByPair) {
   const double r2 = 0.3, rdw = -1.7, eta2 = 0.01;
   for (auto avg : {PairAverage::arithmetic, PairAverage::harmonic}) {
     const double dij = pair_diffusivity(avg, 0.01, 0.002), dji = pair_diffusivity(avg, 0.002, 0.01);
-    const double rate_i =
-        (mi / rho_i) / (mi / rho0_i) * diffusion_pair(dij, diffusion_pair_geometry(mj / rho_j, rdw, r2, eta2), ci, cj);
-    const double rate_j =
-        (mj / rho_j) / (mj / rho0_j) * diffusion_pair(dji, diffusion_pair_geometry(mi / rho_i, rdw, r2, eta2), cj, ci);
+    const double rate_i = (mi / rho_i) / (mi / rho0_i) *
+                          diffusion_pair(dij, diffusion_pair_geometry(mj / rho_j, rdw / std::max(r2, eta2)), ci, cj);
+    const double rate_j = (mj / rho_j) / (mj / rho0_j) *
+                          diffusion_pair(dji, diffusion_pair_geometry(mi / rho_i, rdw / std::max(r2, eta2)), cj, ci);
     EXPECT_NEAR((mi / rho0_i) * rate_i + (mj / rho0_j) * rate_j, 0.0, 1e-15);
     EXPECT_LT(rate_i, 0.0);  // from high to low concentration
   }
