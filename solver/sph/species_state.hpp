@@ -30,6 +30,9 @@ class SpeciesState {
     for (int k = 0; k < sp_.n; ++k) {
       c_[k] = exec_.template alloc<Real>(n);
       stage_[k] = exec_.template alloc<Real>(n);
+      // The predictor's output, which stage 1 reads times keep = 0: zeroed, since 0 x NaN of fresh GPU memory
+      // would be NaN (compute-sanitizer initcheck flagged the read).
+      exec_.fill(stage_[k], n, Real(0));
     }
     if (miscible()) ref_volume_ = exec_.template alloc<Real>(n);
   }

@@ -12,6 +12,7 @@ struct StepStats {
   uint32_t non_finite = 0;  // fluid particles with NaN/Inf in position, velocity or density
   uint32_t lost = 0;        // particles outside the grid in a non-periodic direction
   uint32_t first_bad_id = 0xFFFFFFFFu;
+  uint32_t unused = 0;  // the padding made a field, so that a reduction writes every byte it copies back
 
   PSPH_HD static StepStats combine(const StepStats& a, const StepStats& b) {
     StepStats r;
