@@ -209,7 +209,7 @@ TEST_P(Transport, ReactionFrontConservedCombinations) {
               {"particles.dp=0.01", "domain.max=[0.5, 0.12]", "time.end=1.0", "time.output_times=[1.0]",
                "time.reaction_factor=0.05"},  // the combinations do not depend on the reaction's accuracy
               dir.path(), device(), kThreads);
-  const Frame& fr = read_series(dir.path()).back();
+  const Frame fr = read_series(dir.path()).back();  // a copy: the series is a temporary
   const auto x = fr.coord(0);
   const auto a = fr.column("C.A"), b = fr.column("C.B"), p = fr.column("C.P");
   const auto fluid = fr.fluid();
