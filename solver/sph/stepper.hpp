@@ -204,9 +204,7 @@ class Stepper {
     std::memcpy(&last_stats_, stats->bytes.data(), sizeof(StepStats));
     if (used + 1 != st.arrays.size())
       throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");
-    std::vector<Real> mass(n_);
-    std::memcpy(mass.data(), find("mass")->bytes.data(), mass.size() * sizeof(Real));
-    set_mass0(mass.data());
+    set_mass0(reinterpret_cast<const Real*>(find("mass")->bytes.data()));  // checked by the loop above
     bin();
     sort_and_permute();
   }
