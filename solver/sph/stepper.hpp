@@ -413,9 +413,7 @@ class Stepper {
   }
   template <class T>
   void permute(Buf<T>& a) {
-    T* scratch = reinterpret_cast<T*>(ad_.data());
-    exec_.gather(scratch, a.data(), perm_.data(), n_);
-    exec_.copy(a.data(), scratch, n_);
+    exec_.permute(a, perm_.data(), n_, reinterpret_cast<T*>(ad_.data()));
   }
 
   Exec& exec_;

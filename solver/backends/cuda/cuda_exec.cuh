@@ -219,6 +219,14 @@ class CudaExec {
     check_launch("gather");
   }
 
+  // a[i] = a[perm[i]] for i < n, through scratch (n elements of a dead array, so that no memory is kept
+  // for it: GPU memory per particle is a target).
+  template <class T>
+  void permute(Buffer<T>& a, const uint32_t* perm, uint32_t n, T* scratch) {
+    gather(scratch, a.data(), perm, n);
+    copy(a.data(), scratch, n);
+  }
+
  private:
   static unsigned blocks(size_t n) { return static_cast<unsigned>((n + kThreadsPerBlock - 1) / kThreadsPerBlock); }
   static void check_launch(const char* what) { cuda_check(cudaGetLastError(), what); }
