@@ -24,17 +24,20 @@ PSPH_HD PairKernel<D, Real> pair_kernel(const SphParams<D, Real>& s, bool variab
     k.w = s.kernel;
     k.eta2 = s.eta2;
     k.inv_eta2 = s.inv_eta2;
-    // From the case's kernel, not from the copy in k: GCC then reads the two coefficients that F needs
-    // from the sweep's parameters, where from the copy it stored all of it to the stack for every pair
-    // and loaded them back (the CPU's symplectic sweeps, bench/RESULTS.md 2026-12-22). nvcc keeps the
-    // copy in registers either way.
+#if !PSPH_DEVICE_CODE
+    // The same F from the case's kernel itself: from the copy in k, GCC stored all 48 bytes of it to the
+    // stack for every pair and loaded F's two coefficients back (the CPU's symplectic sweeps, 2-3 %,
+    // bench/RESULTS.md 2026-12-22). Not on the GPU, whose 3D fluid sweep this form made 1 % slower
+    // (H100, same call).
     k.f = s.kernel.f(r2);
     return k;
+#endif
+  } else {
+    const Real h = pair_smoothing_length(h_i, read_only(hsml + j));
+    k.w = Wendland<D, Real>::make(h);
+    k.eta2 = Real(0.01) * h * h;
+    k.inv_eta2 = Real(100) * k.w.inv_h * k.w.inv_h;
   }
-  const Real h = pair_smoothing_length(h_i, read_only(hsml + j));
-  k.w = Wendland<D, Real>::make(h);
-  k.eta2 = Real(0.01) * h * h;
-  k.inv_eta2 = Real(100) * k.w.inv_h * k.w.inv_h;
   k.f = k.w.f(r2);
   return k;
 }
