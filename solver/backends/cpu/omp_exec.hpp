@@ -87,15 +87,15 @@ class OmpExec {
     prefix_sum(count_.data(), cell_begin, nkeys + 1);
     for (uint32_t o = 0; o < n; ++o) {
       const uint32_t i = sub_bits ? order_[o] : o;
-      perm[cell_begin[keys[i] >> sub_bits] + count_[keys[i] >> sub_bits]++] = i;
+      perm[count_[keys[i] >> sub_bits]++] = i;
     }
 #pragma omp parallel for num_threads(threads_) schedule(static)
     for (int64_t k = 0; k < static_cast<int64_t>(nkeys); ++k)
       for (uint32_t i = cell_begin[k]; i < cell_begin[k + 1]; ++i) keys[i] = static_cast<uint32_t>(k);
   }
 
-  // sum[k] = a[0] + ... + a[k] (inclusive), and a zeroed for use as counters: in two passes over one
-  // contiguous part of a per thread (the sums of the parts, then each part with its offset).
+  // a[k] = sum[k] = a[0] + ... + a[k] (inclusive): in two passes over one contiguous part of a per thread
+  // (the sums of the parts, then each part with its offset).
   void prefix_sum(uint32_t* a, uint32_t* sum, uint32_t m) {
     std::vector<uint32_t> part(static_cast<size_t>(threads_) + 1, 0u);
 #pragma omp parallel num_threads(threads_)
@@ -111,8 +111,7 @@ class OmpExec {
       for (int u = 0; u <= t; ++u) run += part[static_cast<size_t>(u)];
       for (uint32_t k = lo; k < hi; ++k) {
         run += a[k];
-        sum[k] = run;
-        a[k] = 0u;
+        a[k] = sum[k] = run;
       }
     }
   }
