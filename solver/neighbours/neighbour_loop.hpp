@@ -5,6 +5,8 @@
 //   r_ij = rel_i - rel_j + shift,  shift = -(cell offset) * cell size,
 // which also gives the nearest periodic image without any wrap logic in the physics; the CPU keeps them
 // relative to the domain origin (double), and a shift is then only a periodic image.
+#include <algorithm>
+
 #include "core/lanes4.hpp"
 #include "neighbours/cell_grid.hpp"
 
@@ -176,9 +178,9 @@ PSPH_HD bool x_run(const CellGrid<D, Real>& g, int cx, int lo, int hi, int r, in
 // Swept by rows: the adjacent cells of one x-row are consecutive keys, so their particles are one index
 // range (cell_begin holds prefix sums, so empty cells do not break it). With cell-relative storage the
 // loop steps the x-shift at each cell boundary; relative to the domain origin the shift of a run is only
-// its periodic image. The particles, their order and their shifts are those of for_each_adjacent_cell
-// (same sums, bit for bit); what it saves is the per-cell loop set-up, which at a few particles per cell
-// is much of a sweep's cost.
+// its periodic image (in 2D the host walks those with for_each_in_adjacent_rows_from_origin). The particles, their
+// order and their shifts are those of for_each_adjacent_cell (same sums, bit for bit); what it saves is the per-cell
+// loop set-up, which at a few particles per cell is much of a sweep's cost.
 template <int D, class Real, class Visit>
 PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                        const Reachable<D, Real>& reach, int blocks, Visit&& visit) {
@@ -213,6 +215,53 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
 // Which particles of each adjacent cell a sweep visits (CellGrid::sort_key puts fluid keys before walls).
 enum class Candidates { fluid_only = 1, fluid_and_walls = 2 };
 
+#if !PSPH_DEVICE_CODE
+// The host's 2D walk for positions relative to the domain origin (the CPU double backend, which does not
+// cull in 2D): the candidates of for_each_in_adjacent_rows in the same order, so the sums are the same bit
+// for bit. That walk still worked out the gaps of a cull that was off, and reached each run through
+// nested lambdas: on the 2D dam break about 600 instructions per particle and sweep went into setting
+// up rows (callgrind), a third of what the pairs cost. This one works out the x runs once per particle,
+// then reads one index range per row and key block: 6 % fewer instructions in all. (Without the cull,
+// 3D sweeps were 8 % slower: periodic_box3d.)
+template <class Real, class Visit>
+void for_each_in_adjacent_rows_from_origin(const CellGrid<2, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
+                                           int blocks, Visit&& visit) {
+  const int nx = g.ncell[0], ny = g.ncell[1];
+  int c[2];
+  g.cell_of_key(own_key, c);
+  const int R = g.reach;
+  const uint32_t T = g.total_cells;
+  // The x-cells c[0] - R .. c[0] + R as runs (for_each_x_run's order): wrapped from the far end, in range,
+  // wrapped from the start, each with its periodic image.
+  int xa[3], xb[3], runs = 0;
+  Real sx[3];
+  if (g.periodic(0) && c[0] - R < 0)
+    xa[runs] = c[0] - R + nx, xb[runs] = nx - 1, sx[runs++] = static_cast<Real>(g.length[0]);
+  xa[runs] = std::max(c[0] - R, 0), xb[runs] = std::min(c[0] + R, nx - 1), sx[runs++] = Real(0);
+  if (g.periodic(0) && c[0] + R >= nx)
+    xa[runs] = 0, xb[runs] = c[0] + R - nx, sx[runs++] = -static_cast<Real>(g.length[0]);
+  Vec<Real, 2> shift;
+  for (int dy = -R; dy <= R; ++dy) {
+    int y = c[1] + dy;
+    shift[1] = Real(0);
+    if (y < 0 || y >= ny) {
+      if (!g.periodic(1)) continue;
+      shift[1] = y < 0 ? static_cast<Real>(g.length[1]) : -static_cast<Real>(g.length[1]);
+      y += y < 0 ? ny : -ny;
+    }
+    const uint32_t row = static_cast<uint32_t>(nx) * static_cast<uint32_t>(y);
+    for (int r = 0; r < runs; ++r) {
+      shift[0] = sx[r];
+      for (int block = 0; block < blocks; ++block) {
+        const uint32_t k0 = row + static_cast<uint32_t>(xa[r]) + static_cast<uint32_t>(block) * T;
+        const uint32_t end = cell_begin[k0 + static_cast<uint32_t>(xb[r] - xa[r]) + 1];
+        for (uint32_t j = cell_begin[k0]; j < end; ++j) visit(j, shift);
+      }
+    }
+  }
+}
+#endif
+
 // Every candidate j (the particle itself included) with its shift, in the cells that a particle at rel
 // (its ParticleView::xr) can reach within sqrt(radius2) (radius2 < 0: all adjacent cells): the fluid
 // and, unless only fluid is asked for, the wall particles of each adjacent cell (two key ranges per
@@ -224,6 +273,14 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
                                 Candidates which = Candidates::fluid_and_walls) {
   const int blocks = static_cast<int>(which);
   const uint32_t own_key = g.cell_of_sort_key(own_sort_key);
+#if !PSPH_DEVICE_CODE
+  if constexpr (D == 2) {
+    if (!cell_relative_storage(g)) {
+      for_each_in_adjacent_rows_from_origin(g, cell_begin, own_key, blocks, visit);
+      return;
+    }
+  }
+#endif
   Reachable<D, Real> reach{rel, radius2 < Real(0) || !g.cull ? Real(-1) : Reachable<D, Real>::limit_for(radius2)};
   if (!cell_relative_storage(g)) {  // the offset from the own cell's corner
     int c[D];
