@@ -237,13 +237,15 @@ part_variants() {
 # Nsight Compute counters of the fluid sweep and the wall pass (3D dam break, dp = 0.0035): executed
 # fp32 adds, multiplies and FMAs (flops = add + mul + 2 fma), bytes moved at DRAM, L2 and L1, and the
 # busiest unit's share of its peak, which is what the roof fraction in bench/RESULTS.md comes from.
+# PROFILE_CLOCKS=none profiles at the clocks the card runs at (gpu-roofline's fp32 rate is measured at
+# those); ncu's default locks them at base.
 part_profile() {
   local ncu
   ncu=$(command -v ncu || ls /usr/local/cuda/bin/ncu 2>/dev/null | head -1)
   [ -n "$ncu" ] || { echo "profile: no ncu on this machine" | tee -a "$out/summary.txt"; return; }
   for r in ${PROFILE_REACH:-1 2}; do
     log "ncu dambreak3d dp=0.0035 --reach $r"
-    "$ncu" --kernel-name-base demangled --kernel-name regex:'FluidPass|WallPassFunctor' --launch-skip 4 --launch-count 2 --csv \
+    "$ncu" --clock-control "${PROFILE_CLOCKS:-base}" --kernel-name-base demangled --kernel-name regex:'FluidPass|WallPassFunctor' --launch-skip 4 --launch-count 2 --csv \
       --metrics gpu__time_duration.sum,sm__sass_thread_inst_executed_op_ffma_pred_on.sum,sm__sass_thread_inst_executed_op_fadd_pred_on.sum,sm__sass_thread_inst_executed_op_fmul_pred_on.sum,sm__sass_thread_inst_executed_op_mufu_pred_on.sum,dram__bytes.sum,lts__t_bytes.sum,l1tex__t_bytes.sum,sm__throughput.avg.pct_of_peak_sustained_elapsed,l1tex__throughput.avg.pct_of_peak_sustained_elapsed,sm__warps_active.avg.pct_of_peak_sustained_active,sm__inst_executed_pipe_lsu.avg.pct_of_peak_sustained_active \
       "$bench" bench/dambreak3d --device cuda --steps 3 --warmup 2 --set particles.dp=0.0035 --reach $r \
       >"$out/ncu_reach$r.csv" 2>&1
