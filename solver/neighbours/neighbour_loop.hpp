@@ -216,13 +216,13 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
 enum class Candidates { fluid_only = 1, fluid_and_walls = 2 };
 
 #if !PSPH_DEVICE_CODE
-// The host's 2D walk for positions relative to the domain origin (the CPU double backend, which does not
-// cull in 2D): the candidates of for_each_in_adjacent_rows in the same order, so the sums are the same bit
-// for bit. That walk still worked out the gaps of a cull that was off, and reached each run through
-// nested lambdas: on the 2D dam break about 600 instructions per particle and sweep went into setting
-// up rows (callgrind), a third of what the pairs cost. This one works out the x runs once per particle,
-// then reads one index range per row and key block: 6 % fewer instructions in all. (Without the cull,
-// 3D sweeps were 8 % slower: periodic_box3d.)
+// The host's 2D walk for positions relative to the domain origin where nothing is culled (the CPU double
+// backend turns the cull off in 2D): the candidates of for_each_in_adjacent_rows in the same order, so the
+// sums are the same bit for bit. That walk still worked out the gaps of a cull that was off, and reached each run
+// through nested lambdas: on the 2D dam break about 600 instructions per particle and sweep went into setting up rows
+// (callgrind), a third of what the pairs cost. This one works out the x runs once per particle, then reads one index
+// range per row and key block: 6 % fewer instructions in all. (Without the cull, 3D sweeps were 8 % slower:
+// periodic_box3d.)
 template <class Real, class Visit>
 void for_each_in_adjacent_rows_from_origin(const CellGrid<2, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                            int blocks, Visit&& visit) {
@@ -275,7 +275,7 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
   const uint32_t own_key = g.cell_of_sort_key(own_sort_key);
 #if !PSPH_DEVICE_CODE
   if constexpr (D == 2) {
-    if (!cell_relative_storage(g)) {
+    if (!cell_relative_storage(g) && (!g.cull || radius2 < Real(0))) {
       for_each_in_adjacent_rows_from_origin(g, cell_begin, own_key, blocks, visit);
       return;
     }
