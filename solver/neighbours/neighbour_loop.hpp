@@ -5,6 +5,8 @@
 //   r_ij = rel_i - rel_j + shift,  shift = -(cell offset) * cell size,
 // which also gives the nearest periodic image without any wrap logic in the physics; the CPU keeps them
 // relative to the domain origin (double), and a shift is then only a periodic image.
+#include <algorithm>
+
 #include "core/lanes4.hpp"
 #include "neighbours/cell_grid.hpp"
 
@@ -224,25 +226,32 @@ enum class Candidates { fluid_only = 1, fluid_and_walls = 2 };
 template <class Real, class Visit>
 void for_each_in_adjacent_rows_from_origin(const CellGrid<2, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                            int blocks, Visit&& visit) {
+  const int nx = g.ncell[0], ny = g.ncell[1];
   int c[2];
   g.cell_of_key(own_key, c);
   const int R = g.reach;
   const uint32_t T = g.total_cells;
-  // The x-cells c[0] - R .. c[0] + R as x_run's runs, each with its periodic image: the same for every row.
+  // The x-cells c[0] - R .. c[0] + R as runs (for_each_x_run's order): wrapped from the far end, in range,
+  // wrapped from the start, each with its periodic image. Written out rather than through x_run,
+  // wrap_cell and cell_shift, as in for_each_adjacent_row: built from those, this walk took 3 % more
+  // instructions on the 2D dam break (callgrind, both integrators).
   int xa[3], xb[3], runs = 0;
   Real sx[3];
-  for (int r = 0; r < 3; ++r) {
-    int dxa;
-    if (!x_run(g, c[0], -R, R, r, xa[runs], xb[runs], dxa)) continue;
-    sx[runs] = cell_shift(g, 0, dxa, xa[runs] - c[0] - dxa);
-    ++runs;
-  }
+  if (g.periodic(0) && c[0] - R < 0)
+    xa[runs] = c[0] - R + nx, xb[runs] = nx - 1, sx[runs++] = static_cast<Real>(g.length[0]);
+  xa[runs] = std::max(c[0] - R, 0), xb[runs] = std::min(c[0] + R, nx - 1), sx[runs++] = Real(0);
+  if (g.periodic(0) && c[0] + R >= nx)
+    xa[runs] = 0, xb[runs] = c[0] + R - nx, sx[runs++] = -static_cast<Real>(g.length[0]);
   Vec<Real, 2> shift;
   for (int dy = -R; dy <= R; ++dy) {
     int y = c[1] + dy;
-    if (!wrap_cell(y, g.ncell[1], g.periodic(1))) continue;
-    shift[1] = cell_shift(g, 1, dy, y - (c[1] + dy));
-    const uint32_t row = static_cast<uint32_t>(g.ncell[0]) * static_cast<uint32_t>(y);
+    shift[1] = Real(0);
+    if (y < 0 || y >= ny) {
+      if (!g.periodic(1)) continue;
+      shift[1] = y < 0 ? static_cast<Real>(g.length[1]) : -static_cast<Real>(g.length[1]);
+      y += y < 0 ? ny : -ny;
+    }
+    const uint32_t row = static_cast<uint32_t>(nx) * static_cast<uint32_t>(y);
     for (int r = 0; r < runs; ++r) {
       shift[0] = sx[r];
       for (int block = 0; block < blocks; ++block) {
