@@ -256,6 +256,36 @@ part_profile() {
   done
 }
 
+# Nsight Compute's per-instruction counters of one 3D fluid sweep (dam break, dp = 0.0035, the card's own
+# clocks), with the instruction mix, warp states and scheduler figures: bench/sass_mix.py reads the
+# exported source page (where the issue slots go, block by block). The reports come back too.
+# SASS_RUNS="TAG|BINARY|OPTIONS;..." profiles other builds or loops (default: this build's sweep; an
+# empty BINARY is this build's porosph-bench).
+part_sass() {
+  local ncu tag bin args r runs
+  ncu=$(command -v ncu || ls /usr/local/cuda/bin/ncu 2>/dev/null | head -1)
+  [ -n "$ncu" ] || { echo "sass: no ncu on this machine" | tee -a "$out/summary.txt"; return; }
+  IFS=';' read -ra runs <<<"${SASS_RUNS:-default||}"
+  for r in "${runs[@]}"; do
+    IFS='|' read -r tag bin args <<<"$r"
+    bin=${bin:-$bench}
+    log "ncu source counters, 3D fluid sweep dp=0.0035: $tag ($bin $args)"
+    # shellcheck disable=SC2086 # args holds whole options
+    "$ncu" --clock-control none --kernel-name-base demangled --kernel-name regex:'FluidPass<[(]int[)]3' --launch-skip 2 \
+      --launch-count 1 --import-source no --section SourceCounters --section InstructionStats \
+      --section WarpStateStats --section SchedulerStats --section LaunchStats --section Occupancy \
+      --section SpeedOfLight -f -o "$out/fluid3d_$tag" \
+      "$bin" bench/dambreak3d --device cuda --steps 4 --warmup 1 --set particles.dp=0.0035 $args \
+      >"$out/ncu_sass_$tag.log" 2>&1
+    tail -3 "$out/ncu_sass_$tag.log" | tee -a "$out/summary.txt"
+    "$ncu" --import "$out/fluid3d_$tag.ncu-rep" --page source --csv --print-source sass >"$out/fluid3d_${tag}_sass.csv" 2>&1
+    "$ncu" --import "$out/fluid3d_$tag.ncu-rep" --page details --csv >"$out/fluid3d_${tag}_details.csv" 2>&1
+    grep -E '"(Duration|Registers Per Thread|Achieved Occupancy|Issued Warp Per Scheduler|No Eligible|Active Warps Per Scheduler|Eligible Warps Per Scheduler|Warp Cycles Per Issued Instruction|Avg. Active Threads Per Warp|Avg. Not Predicated Off Threads Per Warp|Executed Instructions|Compute \(SM\) Throughput)"' \
+      "$out/fluid3d_${tag}_details.csv" | awk -F'","' '{print $(NF-2) " = " $NF " " $(NF-1)}' | tee -a "$out/summary.txt"
+    command -v python3 >/dev/null && python3 bench/sass_mix.py "$out/fluid3d_${tag}_sass.csv" 2>&1 | tee -a "$out/summary.txt"
+  done
+}
+
 # The 3D Young-Laplace calibration (tutorials/pairwise-calibration), at h/dp = 2 as well (--full-3d).
 part_calibration() {
   log "pairwise calibration, 3D drops at h/dp = 1.5 and 2"
