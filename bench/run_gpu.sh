@@ -84,8 +84,8 @@ gpu_tests() {
 
 # The figures that matter most, in the order they matter, for a call with little device time: the 3D dam
 # break at dp = 0.0035 (the target case; with the CUDA backend's default, cells in x order, and
-# without), the GPU agreement, term-set and rest-box tests, the card's ceilings, the other sizes and the
-# porous channel.
+# without), the GPU agreement, term-set and rest-box tests, the card's ceilings, the other sizes, the
+# porous channel and the viscous 3D box.
 part_quick() {
   b() {
     log "$*"
@@ -100,6 +100,7 @@ part_quick() {
   timeout 20 "$roofline" | tee -a "$out/summary.txt"
   for dp in 0.005 0.003; do b bench/dambreak3d --set particles.dp=$dp; done
   b bench/porous_channel2d
+  b bench/periodic_box3d_viscous
   b bench/dambreak3d --set particles.dp=0.00185
 }
 

@@ -5,16 +5,22 @@
 
 namespace porosph {
 
-// The 3D Verlet sweeps without multiphase terms held to 56 registers (36 resident warps per SM instead of
-// 32 at 64 registers, 40 bytes of spills): 13 % faster on an H100; 48 registers (188 bytes of spills)
-// gained less (bench/RESULTS.md, 2026-12-15).
-// (POROSPH_SWEEP_MIN_BLOCKS: a compile definition to time other bounds with the batched sweeps, bench/README.md)
-#ifndef POROSPH_SWEEP_MIN_BLOCKS
-#define POROSPH_SWEEP_MIN_BLOCKS 9
+// The blocks per SM the 3D Verlet sweeps are held to (registers = 65536 / (128 threads x blocks), in steps
+// of 8). The fixed term sets at 8: 64 registers and no stack, against 56 registers and 16-24 bytes of
+// stack at 9, 1.3 % faster on the dam break and 5 % on a viscous periodic box; the generic sweep without
+// multiphase terms at 9, where 8 (64 registers, 40 bytes of stack) was 1.4 % slower; the multiphase sweep
+// unbounded (H100, bench/RESULTS.md 2026-12-23). On 2026-12-15, before the sums shrank, 9 won by 13 %.
+// (POROSPH_SWEEP_MIN_BLOCKS: a compile definition that sets both bounds, to time others, bench/README.md)
+#ifdef POROSPH_SWEEP_MIN_BLOCKS
+constexpr int kFixedSetMinBlocks = POROSPH_SWEEP_MIN_BLOCKS, kGenericMinBlocks = POROSPH_SWEEP_MIN_BLOCKS;
+#else
+constexpr int kFixedSetMinBlocks = 8, kGenericMinBlocks = 9;
 #endif
 template <TermSet T>
 struct MinBlocksPerSm<FusedPass<3, float, T>> {
-  static constexpr int value = T == TermSet::any ? 1 : POROSPH_SWEEP_MIN_BLOCKS;
+  static constexpr int value = T == TermSet::any             ? 1
+                               : T == TermSet::no_multiphase ? kGenericMinBlocks
+                                                             : kFixedSetMinBlocks;
 };
 
 bool cuda_backend_compiled() { return true; }
