@@ -115,15 +115,15 @@ part_sanitizers() {
   for tool in ${SANITIZERS:-memcheck racecheck}; do
     compute-sanitizer --tool $tool --error-exitcode 9 "$tests_bin" \
       --gtest_filter='Backends/RestBox.*/cuda' >"$out/sanitizer_$tool.log" 2>&1
-    echo "$tool rest box exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_$tool.log" | tail -1)" | tee -a "$out/summary.txt"
+    echo "$tool rest box exit $? : $(grep -E 'ERROR SUMMARY|RACECHECK SUMMARY|hazards displayed' "$out/sanitizer_$tool.log" | tail -1)" | tee -a "$out/summary.txt"
     compute-sanitizer --tool $tool --error-exitcode 9 "$tests_bin" \
       --gtest_filter='Backends/Transport.FixedConcentrationWall/cuda:Backends/Transport.MiscibleDisc*/cuda' \
       >"$out/sanitizer_species_$tool.log" 2>&1
-    echo "$tool species exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_species_$tool.log" | tail -1)" |
+    echo "$tool species exit $? : $(grep -E 'ERROR SUMMARY|RACECHECK SUMMARY|hazards displayed' "$out/sanitizer_species_$tool.log" | tail -1)" |
       tee -a "$out/summary.txt"
     compute-sanitizer --tool $tool --error-exitcode 9 "$mp_tests_bin" \
       --gtest_filter='Backends/AdaptiveH.*/cuda:Backends/Laplace.*/cuda' >"$out/sanitizer_multiphase_$tool.log" 2>&1
-    echo "$tool multiphase exit $? : $(grep -E 'ERROR SUMMARY' "$out/sanitizer_multiphase_$tool.log" | tail -1)" |
+    echo "$tool multiphase exit $? : $(grep -E 'ERROR SUMMARY|RACECHECK SUMMARY|hazards displayed' "$out/sanitizer_multiphase_$tool.log" | tail -1)" |
       tee -a "$out/summary.txt"
   done
 }
