@@ -11,11 +11,16 @@ a warp ran them, their lanes and their flops: what bounds the fraction of the fp
 Standard library only: `python3 bench/sass_mix.py FILE.csv [--blocks N]`.
 """
 import argparse
+import collections
 import csv
 import re
 import sys
 
 FP32 = {"FADD": 1, "FMUL": 1, "FFMA": 2}
+
+# One SASS instruction: executed warp instructions, thread instructions, and thread instructions whose
+# predicate was on (the ones that did their flops).
+Instr = collections.namedtuple("Instr", "address source op warp thread pred")
 
 
 def column(header, *names):
@@ -78,12 +83,16 @@ def read(path):
     for row in body:
         if len(row) <= max(isrc, iw):
             continue
-        src = row[isrc]
-        if not re.match(r"\s*@?!?[A-Z]", src):
+        src = row[isrc].strip()
+        if not re.match(r"@?!?[A-Z]", src):
             continue
-        out.append((row[ia] if ia is not None else "", src.strip(), number(row[iw]),
-                    number(row[it]) if it is not None else 0.0, number(row[ip]) if ip is not None else 0.0))
+        out.append(Instr(row[ia] if ia is not None else "", src, opcode(src), number(row[iw]),
+                         number(row[it]) if it is not None else 0.0, number(row[ip]) if ip is not None else 0.0))
     return out
+
+
+def flops(ins):
+    return sum(FP32.get(x.op, 0) * x.pred for x in ins)
 
 
 def main():
@@ -92,43 +101,40 @@ def main():
     ap.add_argument("--blocks", type=int, default=12)
     a = ap.parse_args()
     ins = read(a.csv)
-    warp = sum(x[2] for x in ins)
-    thread = sum(x[3] for x in ins)
+    warp = sum(x.warp for x in ins)
+    thread = sum(x.thread for x in ins)
     if warp == 0:
         sys.exit(f"{a.csv}: no executed instructions")
-    flops = sum(FP32.get(opcode(x[1]), 0) * x[4] for x in ins)
-    fp_warp = sum(x[2] for x in ins if opcode(x[1]) in FP32)
+    total_flops = flops(ins)
+    fp_warp = sum(x.warp for x in ins if x.op in FP32)
     print(f"{len(ins)} SASS instructions; executed {warp:.4g} warp instructions, {thread:.4g} thread instructions "
           f"({thread / warp:.1f} lanes per warp instruction)")
-    print(f"fp32 flops (FFMA = 2) {flops:.4g}: {flops / thread:.3f} per thread instruction, "
-          f"{flops / (64 * warp):.1%} of what the same issue slots could do as full-warp FFMAs")
+    print(f"fp32 flops (FFMA = 2) {total_flops:.4g}: {total_flops / thread:.3f} per thread instruction, "
+          f"{total_flops / (64 * warp):.1%} of what the same issue slots could do as full-warp FFMAs")
     print(f"fp32 add/mul/fma take {fp_warp / warp:.1%} of the issued warp instructions")
     classes = {}
-    for _, s, w, t, _ in ins:
-        c = classes.setdefault(opclass(opcode(s)), [0.0, 0.0])
-        c[0] += w
-        c[1] += t
+    for x in ins:
+        c = classes.setdefault(opclass(x.op), [0.0, 0.0])
+        c[0] += x.warp
+        c[1] += x.thread
     print("\nclass                                warp instr   share  lanes")
     for name, (w, t) in sorted(classes.items(), key=lambda kv: -kv[1][0]):
         print(f"{name:36s} {w:11.4g} {w / warp:6.1%} {t / w if w else 0:6.1f}")
     blocks, start = [], 0
     for k in range(1, len(ins) + 1):
-        if k == len(ins) or ins[k][2] != ins[start][2]:
+        if k == len(ins) or ins[k].warp != ins[start].warp:
             blocks.append(ins[start:k])
             start = k
     print(f"\nhottest blocks (runs of instructions executed equally often), of {warp:.4g} warp instructions:")
     print("address   instr  runs(warp)  warp instr  share  lanes  flops/run  opcodes")
-    for b in sorted(blocks, key=lambda b: -sum(x[2] for x in b))[: a.blocks]:
-        w = sum(x[2] for x in b)
-        t = sum(x[3] for x in b)
-        runs = b[0][2]
-        fl = sum(FP32.get(opcode(x[1]), 0) * x[4] for x in b) / runs if runs else 0.0
-        ops = {}
-        for x in b:
-            s = x[1]
-            ops[opcode(s)] = ops.get(opcode(s), 0) + 1
+    for b in sorted(blocks, key=lambda b: -sum(x.warp for x in b))[: a.blocks]:
+        w = sum(x.warp for x in b)
+        t = sum(x.thread for x in b)
+        runs = b[0].warp
+        fl = flops(b) / runs if runs else 0.0
+        ops = collections.Counter(x.op for x in b)
         mix = " ".join(f"{o}{'x' + str(n) if n > 1 else ''}" for o, n in sorted(ops.items(), key=lambda kv: -kv[1]))
-        print(f"{b[0][0]:>8s} {len(b):6d} {runs:11.4g} {w:11.4g} {w / warp:6.1%} {t / w if w else 0:6.1f} "
+        print(f"{b[0].address:>8s} {len(b):6d} {runs:11.4g} {w:11.4g} {w / warp:6.1%} {t / w if w else 0:6.1f} "
               f"{fl:10.1f}  {mix[:90]}")
 
 
