@@ -63,6 +63,14 @@ case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
 timed() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"; }
 timed_tail() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tail -4 | tee -a "$out/summary.txt"; }
 
+# nsight_compute PART: the path of Nsight Compute's ncu; fails, saying so in the summary, where there is none.
+nsight_compute() {
+  local ncu
+  ncu=$(command -v ncu || ls /usr/local/cuda/bin/ncu 2>/dev/null | head -1)
+  [ -n "$ncu" ] || { echo "$1: no ncu on this machine" | tee -a "$out/summary.txt" >&2; return 1; }
+  echo "$ncu"
+}
+
 # A validation test log's verdicts and the figures it prints, into the summary.
 validation_lines() {
   grep -E "^\[  (PASSED|FAILED) |OK \]|FAILED \]|relative L2|difference" "$1" | tee -a "$out/summary.txt"
@@ -242,8 +250,7 @@ part_variants() {
 # those); ncu's default locks them at base.
 part_profile() {
   local ncu
-  ncu=$(command -v ncu || ls /usr/local/cuda/bin/ncu 2>/dev/null | head -1)
-  [ -n "$ncu" ] || { echo "profile: no ncu on this machine" | tee -a "$out/summary.txt"; return; }
+  ncu=$(nsight_compute profile) || return 0
   for r in ${PROFILE_REACH:-1 2}; do
     log "ncu dambreak3d dp=0.0035 --reach $r"
     "$ncu" --clock-control "${PROFILE_CLOCKS:-base}" --kernel-name-base demangled --kernel-name regex:'FluidPass|WallPassFunctor' --launch-skip 4 --launch-count 2 --csv \
@@ -264,8 +271,7 @@ part_profile() {
 # empty BINARY is this build's porosph-bench).
 part_sass() {
   local ncu tag bin args r runs
-  ncu=$(command -v ncu || ls /usr/local/cuda/bin/ncu 2>/dev/null | head -1)
-  [ -n "$ncu" ] || { echo "sass: no ncu on this machine" | tee -a "$out/summary.txt"; return; }
+  ncu=$(nsight_compute sass) || return 0
   IFS=';' read -ra runs <<<"${SASS_RUNS:-default||}"
   for r in "${runs[@]}"; do
     IFS='|' read -r tag bin args <<<"$r"
@@ -316,7 +322,7 @@ for part in ${SECTIONS:-tests sanitizers restart bench}; do
   limit_var="TIME_$part"
   limit=${!limit_var:-0}
   if [ "$limit" -gt 0 ]; then
-    export -f log cmake_build timed timed_tail validation_lines gpu_tests "part_$part"
+    export -f log cmake_build timed timed_tail validation_lines gpu_tests nsight_compute "part_$part"
     export out tests_bin mp_tests_bin bench roofline porosph root BASELINE PREBUILT_BATCHED BATCHED_BUILD \
       PREBUILT_VARIANTS VARIANTS_BUILD
     # -k: a test binary that turns the SIGTERM into a clean stop and goes on with its next test is killed
