@@ -293,6 +293,23 @@ part_sass() {
   done
 }
 
+# Nsight Compute's duration of every kernel of a few steps (KERNEL_CASES, default the porous channel and
+# the 3D dam break at dp = 0.0035; the card's own clocks): bench/kernel_times.py groups them by stage, which
+# splits the neighbour stage (cell keys, sort, cell ranges, gathers) that porosph-bench only times whole.
+part_kernels() {
+  local ncu tag c cases
+  ncu=$(nsight_compute kernels) || return 0
+  IFS=';' read -ra cases <<<"${KERNEL_CASES:-porous2d|bench/porous_channel2d;dambreak3d|bench/dambreak3d --set particles.dp=0.0035}"
+  for c in "${cases[@]}"; do
+    tag=${c%%|*}
+    log "ncu kernel durations: ${c#*|}"
+    # shellcheck disable=SC2086 # the case holds whole options
+    "$ncu" --clock-control none --kernel-name-base demangled --metrics gpu__time_duration.sum --csv \
+      "$bench" ${c#*|} --device cuda --steps 4 --warmup 1 >"$out/kernels_$tag.csv" 2>"$out/kernels_$tag.log"
+    command -v python3 >/dev/null && python3 bench/kernel_times.py "$out/kernels_$tag.csv" 2>&1 | tee -a "$out/summary.txt"
+  done
+}
+
 # The 3D Young-Laplace calibration (tutorials/pairwise-calibration), at h/dp = 2 as well (--full-3d).
 part_calibration() {
   log "pairwise calibration, 3D drops at h/dp = 1.5 and 2"
