@@ -76,7 +76,7 @@ endforeach()
 
 # The GPU's own pieces against brute force (needs a GPU to run; built wherever nvcc is).
 if(POROSPH_HAVE_CUDA)
-  add_executable(gpu_unit_tests unit/test_batched_neighbours.cu)
+  add_executable(gpu_unit_tests unit/test_batched_neighbours.cu unit/test_cuda_sort.cu)
   set_target_properties(gpu_unit_tests PROPERTIES CUDA_STANDARD 20 CUDA_STANDARD_REQUIRED ON)
   target_compile_options(gpu_unit_tests PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--use_fast_math>)
   target_link_libraries(gpu_unit_tests PRIVATE porosph_test_support porosph_warnings)

@@ -6,12 +6,10 @@
 #include "core/gpu_block.hpp"
 #include "core/hd.hpp"
 
-#include <thrust/binary_search.h>
-#include <thrust/device_ptr.h>
-#include <thrust/execution_policy.h>
-#include <thrust/iterator/counting_iterator.h>
-
+#include <algorithm>
 #include <cub/device/device_radix_sort.cuh>
+#include <cub/device/device_scan.cuh>
+#include <cuda/functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -83,6 +81,19 @@ __global__ void gather_kernel(T* __restrict__ dst, const T* __restrict__ src, co
 __global__ inline void shift_right_kernel(uint32_t* dst, const uint32_t* src, uint32_t n, int bits) {
   const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < n) dst[i] = src[i] >> bits;
+}
+
+// After the sort (sorted: keys with `bits` of order below them): the keys without those bits into keys
+// (unless they are the same array, which shift_right_kernel then shifts in place), and at the last
+// particle of each key its range's end, cell_begin[key + 1] = i + 1. cell_begin starts zeroed; a running
+// maximum then gives every key, empty ones included, the number of particles before it.
+__global__ inline void key_ends_kernel(uint32_t* keys, const uint32_t* sorted, uint32_t* cell_begin, uint32_t n,
+                                       int bits) {
+  const uint32_t i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= n) return;
+  const uint32_t k = sorted[i] >> bits;
+  if (keys != sorted) keys[i] = k;
+  if (i + 1 == n || (sorted[i + 1] >> bits) != k) cell_begin[k + 1] = i + 1;
 }
 
 __global__ inline void iota_kernel(uint32_t* p, uint32_t n) {
@@ -178,33 +189,43 @@ class CudaExec {
   // CUB radix sort of (key, index) pairs in double-buffer mode, whose own scratch is tiny; only the bits
   // that cell keys use are sorted. The alternate keys and values are the caller's scratch (2 n words it
   // does not need across the call). Keys may carry sub_bits of order within their key below it: they
-  // are sorted with them and then shifted off. Then key k's range starts at the first sorted key >= k (a
-  // vectorised binary search, Thrust's lower_bound), for k = 0 .. nkeys: nkeys + 1 entries, the last one n.
+  // are sorted with them and then shifted off. Then key k's range starts at the number of particles with
+  // a smaller key, for k = 0 .. nkeys (nkeys + 1 entries, the last one n): each key's end marked at its
+  // last particle, then a running maximum over the keys (CUB scan) fills the empty ones. Thrust's
+  // lower_bound, a binary search per key, took three times as long (131 against 41 us per step on the 3D
+  // dam break at 2.77 M particles, H100, bench/RESULTS.md 2026-12-23).
   void sort_cells(uint32_t n, uint32_t nkeys, uint32_t* keys, uint32_t* perm, uint32_t* cell_begin,
                   uint32_t* scratch_keys, uint32_t* scratch_values, int sub_bits = 0) {
+    cuda_check(cudaMemsetAsync(cell_begin, 0, (size_t(nkeys) + 1) * sizeof(uint32_t), stream_), "cell ranges");
+    if (!n) return;
     iota_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(perm, n);
     check_launch("iota");
     const int end_bit = bits_below(nkeys) + sub_bits;
     cub::DoubleBuffer<uint32_t> k(keys, scratch_keys), v(perm, scratch_values);
-    size_t temp = 0;
-    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, temp, k, v, n, 0, end_bit, stream_), "SortPairs size");
+    const auto running_max = ::cuda::maximum<uint32_t>{};
+    size_t sort_bytes = 0, scan_bytes = 0;
+    cuda_check(cub::DeviceRadixSort::SortPairs(nullptr, sort_bytes, k, v, n, 0, end_bit, stream_), "SortPairs size");
+    cuda_check(
+        cub::DeviceScan::InclusiveScan(nullptr, scan_bytes, cell_begin, cell_begin, running_max, nkeys + 1, stream_),
+        "InclusiveScan size");
+    const size_t temp = std::max(sort_bytes, scan_bytes);
     if (temp > sort_temp_bytes_) {
       sort_temp_ = Buffer<unsigned char>(temp);
       sort_temp_bytes_ = temp;
     }
-    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), temp, k, v, n, 0, end_bit, stream_), "SortPairs");
-    if (sub_bits) {
-      shift_right_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(keys, k.Current(), n, sub_bits);
+    cuda_check(cub::DeviceRadixSort::SortPairs(sort_temp_.data(), sort_bytes, k, v, n, 0, end_bit, stream_),
+               "SortPairs");
+    key_ends_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(keys, k.Current(), cell_begin, n, sub_bits);
+    check_launch("cell ends");
+    if (sub_bits && k.Current() == keys) {
+      shift_right_kernel<<<blocks(n), kThreadsPerBlock, 0, stream_>>>(keys, keys, n, sub_bits);
       check_launch("key shift");
-    } else if (k.Current() != keys) {
-      cuda_check(cudaMemcpyAsync(keys, k.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "keys");
     }
     if (v.Current() != perm)
       cuda_check(cudaMemcpyAsync(perm, v.Current(), n * sizeof(uint32_t), cudaMemcpyDeviceToDevice, stream_), "perm");
-    thrust::lower_bound(thrust::cuda::par_nosync.on(stream_), thrust::device_pointer_cast(keys),
-                        thrust::device_pointer_cast(keys) + n, thrust::counting_iterator<uint32_t>(0),
-                        thrust::counting_iterator<uint32_t>(nkeys + 1), thrust::device_pointer_cast(cell_begin));
-    check_launch("cell ranges");
+    cuda_check(cub::DeviceScan::InclusiveScan(sort_temp_.data(), scan_bytes, cell_begin, cell_begin, running_max,
+                                              nkeys + 1, stream_),
+               "InclusiveScan");
   }
 
   template <class T>
