@@ -334,7 +334,7 @@ class Stepper {
     permute(xr_);
     permute(vp_);
     if (integrator_ == Integrator::verlet) permute(prev_);
-    permute(mass_);
+    if (mass0_ == Real(0)) permute(mass_);  // particles of one mass: the permuted array is the same
     if (params_.mp.variable_h) permute(hsml_);  // for the outputs: the next step recomputes it
     permute(tag_);
     permute(id_);
