@@ -15,6 +15,7 @@
 #include "sph/reductions.hpp"
 #include "sph/smoothing_length_pass.hpp"
 #include "sph/species_state.hpp"
+#include "sph/step_end.hpp"
 #include "sph/stepper_state.hpp"
 #include "sph/wall_pass.hpp"
 
@@ -103,10 +104,9 @@ class Stepper {
     lap(StageTimes::walls);
     sweep<FusedPass>();
     lap(StageTimes::momentum);
-    exec_.for_each(n_, VerletUpdateFunctor<D, Real>{v, params_, prev_.data(), dt, verlet_count_ % verlet_reset_ == 0});
+    const bool euler = verlet_count_ % verlet_reset_ == 0;
     ++verlet_count_;
-    lap(StageTimes::integrate);
-    return finish_step();
+    return finish_step(VerletUpdateFunctor<D, Real>{v, params_, prev_.data(), dt, euler});
   }
 
   StepStats step_symplectic(double dt) {
@@ -123,18 +123,19 @@ class Stepper {
     lap(StageTimes::walls);
     sweep<MomentumPass>();
     lap(StageTimes::momentum);
-    exec_.for_each(n_, AdvanceFunctor<D, Real>{v, params_, dt});
-    lap(StageTimes::integrate);
-    return finish_step();
+    return finish_step(AdvanceFunctor<D, Real>{v, params_, dt});
   }
 
-  // New cell keys, the step's statistics (before the re-sort, which lends dv/dt's array to the sort as
-  // scratch), then the re-sort.
-  StepStats finish_step() {
-    bin();
-    lap(StageTimes::neighbours);
-    last_stats_ = compute_stats();
-    lap(StageTimes::reductions);
+  // Integration, new cell keys and the step's statistics in one pass (step_end.hpp; the statistics before
+  // the re-sort, which lends dv/dt's array to the sort as scratch), then the re-sort. In the stage times
+  // the pass counts as integration.
+  template <class Integrate>
+  StepStats finish_step(const Integrate& integrate) {
+    last_stats_ = exec_.reduce(n_, StepStats{},
+                               StepEndFunctor<D, Real, Integrate>{integrate, CellKeyFunctor<D, Real>{view()},
+                                                                  StepStatsFunctor<D, Real>{view(), params_}},
+                               CombineStats{});
+    lap(StageTimes::integrate);
     sort_and_permute();
     lap(StageTimes::neighbours);
     if (timing_) ++times_.steps;
@@ -334,7 +335,7 @@ class Stepper {
     permute(xr_);
     permute(vp_);
     if (integrator_ == Integrator::verlet) permute(prev_);
-    if (mass0_ == Real(0)) permute(mass_);  // particles of one mass: the permuted array is the same
+    if (mass0_ == Real(0)) permute(mass_);      // particles of one mass: the permuted array is the same
     if (params_.mp.variable_h) permute(hsml_);  // for the outputs: the next step recomputes it
     permute(tag_);
     permute(id_);

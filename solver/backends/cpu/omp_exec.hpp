@@ -48,6 +48,7 @@ class OmpExec {
     for (int64_t i = 0; i < static_cast<int64_t>(n); ++i) f(static_cast<uint32_t>(i));
   }
 
+  // f(i) runs once for each i < n, so it may also write particle i's data (sph/step_end.hpp).
   template <class T, class F, class Op>
   T reduce(uint32_t n, T init, const F& f, const Op& op) {
     std::vector<T> partial(static_cast<size_t>(threads_), init);

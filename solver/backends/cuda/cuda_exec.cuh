@@ -168,6 +168,7 @@ class CudaExec {
     check_launch("for_each");
   }
 
+  // f(i) runs once for each i < n, so it may also write particle i's data (sph/step_end.hpp).
   template <class T, class F, class Op>
   T reduce(uint32_t n, T init, const F& f, const Op& op) {
     const size_t bytes = kReduceBlocks * sizeof(T);
