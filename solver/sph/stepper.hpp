@@ -43,7 +43,7 @@ class Stepper {
   const SphParams<D, Real>& params() const { return params_; }
   uint32_t size() const { return n_; }
   // The terms the fluid sweeps are built for: a fixed set only for particles of one mass (sph/term_set.hpp).
-  TermSet term_set() const { return term_set_of(params_, fixed_terms_ && mass0_ > Real(0)); }
+  TermSet term_set() const { return term_set_of(params_, fixed_terms_ && one_mass()); }
 
   // Uploads particles (any order).
   void upload(const ParticleSet& ps) {
@@ -335,7 +335,7 @@ class Stepper {
     permute(xr_);
     permute(vp_);
     if (integrator_ == Integrator::verlet) permute(prev_);
-    if (mass0_ == Real(0)) permute(mass_);      // particles of one mass: the permuted array is the same
+    if (!one_mass()) permute(mass_);            // particles of one mass: the permuted array would be the same
     if (params_.mp.variable_h) permute(hsml_);  // for the outputs: the next step recomputes it
     permute(tag_);
     permute(id_);
@@ -398,6 +398,8 @@ class Stepper {
         n_ > 0 && !species_.ref_volume() && std::all_of(mass, mass + n_, [&](Real m) { return m == mass[0]; });
     mass0_ = one ? mass[0] : Real(0);
   }
+  // Every particle has the mass mass0_, and keeps it.
+  bool one_mass() const { return mass0_ > Real(0); }
 
   void lap(int stage = -1) {
     if (!timing_) return;
