@@ -78,7 +78,9 @@ def main():
     print(f"{'kernel':48s} {'stage':12s} {'launches':>8s} {'mean us':>9s} {'us/step':>9s}")
     by_stage = collections.Counter()
     for key, (n, t, full) in sorted(per.items(), key=lambda kv: -kv[1][1]):
-        stage = stage_of(key if stage_of(key) != "other" else full)
+        stage = stage_of(key)
+        if stage == "other":
+            stage = stage_of(full)
         by_stage[stage] += t
         print(f"{key[:48]:48s} {stage:12s} {n:8d} {t / n:9.2f} {t / steps:9.2f}")
     print("per stage (us/step): " + ", ".join(f"{s} {t / steps:.1f}" for s, t in by_stage.most_common()))
