@@ -20,6 +20,8 @@ STAGES = [
                               r"key_ends|DeviceScan|gather|Histogram|ExclusiveSum|transform|_kernel_agent|Pilot|"
                               r"SmoothingLength")),
     ("walls", re.compile(r"Wall")),
+    # the fluid's pressures from its densities, once after an upload or a restore (sph/fluid_pressure.hpp)
+    ("other", re.compile(r"FluidPressure")),
     ("fluid sweep", re.compile(r"Fluid|Continuity|Momentum")),
     # the step's end (sph/step_end.hpp): integration, cell keys and statistics in one pass
     ("integrate", re.compile(r"Advance|Verlet|DensityUpdate|Symplectic|Xsph|StepEnd")),

@@ -49,6 +49,7 @@ add_executable(validation_tests
   validation/test_channel_flows.cpp
   validation/test_backend_agreement.cpp
   validation/test_term_sets.cpp
+  validation/test_pressure_lane.cpp
   validation/test_transport.cpp
   validation/test_seed_resolution_gpu.cpp)
 target_link_libraries(validation_tests PRIVATE porosph_test_support porosph_warnings)

@@ -13,6 +13,7 @@
 //   v^{n+1} = v^{n-1} + 2 dt a^n,  rho^{n+1} = rho^{n-1} + 2 dt drho^n,  r^{n+1} = r^n + dt v^n + dt^2/2 a^n
 // with a plain Euler step every verlet_reset steps to tie the two leapfrog levels together
 // (Verlet 1967; Monaghan 1989). It is stable for c dt / h below about 0.5 and dissipates a little.
+#include "sph/fluid_pressure.hpp"
 #include "sph/particle_view.hpp"
 #include "sph/sph_params.hpp"
 
@@ -31,10 +32,12 @@ PSPH_HD Real transport_velocity(const ParticleView<D, Real>& p, const SphParams<
 template <int D, class Real>
 struct DensityUpdateFunctor {
   ParticleView<D, Real> p;
+  SphParams<D, Real> s;
   Real dt;
 
   PSPH_HD void operator()(uint32_t i) const {
-    if (Tag::is_fluid(p.tag[i])) p.set_rho(i, p.rho(i) + dt * p.drho(i));
+    const uint32_t t = p.tag[i];
+    if (Tag::is_fluid(t)) set_fluid_density(p, s, i, t, p.rho(i) + dt * p.drho(i));
   }
 };
 
@@ -82,9 +85,10 @@ struct VerletUpdateFunctor {
         p.displace(i, d, static_cast<double>(dr));
         v_new[d] = euler ? v[d] + dtr * a : old.c[d] + Real(2) * dtr * a;
       }
-      p.set_vel(i, v_new);
       const Real r = p.rho(i);
-      p.set_rho(i, euler ? r + dtr * ad.c[3] : old.c[3] + Real(2) * dtr * ad.c[3]);
+      const Real r_new = euler ? r + dtr * ad.c[3] : old.c[3] + Real(2) * dtr * ad.c[3];
+      p.set_rho(i, r_new);
+      p.vp[i] = Lanes4<Real>::template make<D>(v_new, fluid_pressure(p, s, i, t, r_new));  // one store
       prev[i] = Lanes4<Real>::template make<D>(v, r);
     } else {
       const auto& g = s.group[Tag::group(t)];

@@ -17,6 +17,7 @@
 // which puts C = C_w on the wall surface; after the step it shows C_w again.
 #include "neighbours/neighbour_loop.hpp"
 #include "physics/reactions.hpp"
+#include "sph/fluid_pressure.hpp"
 #include "sph/particle_view.hpp"
 #include "sph/species_params.hpp"
 #include "sph/sph_params.hpp"
@@ -145,7 +146,8 @@ struct MiscibleUpdate {
     const Real mass = p.ref_volume[i] * mixed_reference_density(sp.miscible, s.phase[Tag::phase(ti)].eos.rho0, ci);
     const Real ratio = mass / p.mass[i];
     p.mass[i] = mass;
-    p.set_rho(i, p.rho(i) * ratio);  // the volume m/rho, hence rho/rho0 and the pressure, are kept
+    // the volume m/rho, hence rho/rho0 and the pressure, are kept (up to rounding: the pressure is set anew)
+    set_fluid_density(p, s, i, ti, p.rho(i) * ratio);
     if (prev) prev[i].c[3] *= ratio;
   }
 };

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "sph/cell_keys.hpp"
+#include "sph/fluid_pressure.hpp"
 #include "sph/integrator.hpp"
 #include "sph/particle_set.hpp"
 #include "sph/passes.hpp"
@@ -39,7 +40,10 @@ class Stepper {
         species_(exec, species),
         fixed_terms_(fixed_terms) {}
 
-  void set_params(const SphParams<D, Real>& params) { params_ = params; }
+  void set_params(const SphParams<D, Real>& params) {
+    params_ = params;
+    refresh_pressures();  // another EOS gives the same densities other pressures
+  }
   const SphParams<D, Real>& params() const { return params_; }
   uint32_t size() const { return n_; }
   // The terms the fluid sweeps are built for: a fixed set only for particles of one mass (sph/term_set.hpp).
@@ -85,6 +89,7 @@ class Stepper {
     if (params_.mp.variable_h) exec_.fill(hsml_, n_, params_.h);
     species_.upload(ps, params_);
     set_mass0(tmp.data());
+    refresh_pressures();
     verlet_count_ = 0;
     bin();
     last_stats_ = compute_stats();  // dv/dt is still zero
@@ -117,7 +122,7 @@ class Stepper {
     lap(StageTimes::species);
     sweep<ContinuityPass>();
     lap(StageTimes::continuity);
-    exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, static_cast<Real>(dt)});
+    exec_.for_each(n_, DensityUpdateFunctor<D, Real>{v, params_, static_cast<Real>(dt)});
     lap(StageTimes::integrate);
     exec_.for_each(n_, WallPassFunctor<D, Real>{v, params_});
     lap(StageTimes::walls);
@@ -206,6 +211,7 @@ class Stepper {
     if (used + 1 != st.arrays.size())
       throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");
     set_mass0(reinterpret_cast<const Real*>(find("mass")->bytes.data()));  // checked by the loop above
+    refresh_pressures();  // a checkpoint of an older version holds the pressures of the step before
     bin();
     sort_and_permute();
   }
@@ -296,6 +302,12 @@ class Stepper {
   }
 
  private:
+  // The fluid's pressures from its densities (sph/fluid_pressure.hpp), where the densities or the EOS
+  // came from outside the step.
+  void refresh_pressures() {
+    if (n_ > 0) exec_.for_each(n_, FluidPressureFunctor<D, Real>{view(), params_});
+  }
+
   // Adaptive smoothing length from the positions of this step (Sigalotti et al. 2006): pilot sweep,
   // log-mean reduction, update. Permuted with the particles only for the outputs and checkpoints.
   void update_smoothing_length() {
