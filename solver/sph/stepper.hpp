@@ -133,15 +133,18 @@ class Stepper {
 
   // Integration, new cell keys and the step's statistics in one pass (step_end.hpp; the statistics before
   // the re-sort, which lends dv/dt's array to the sort as scratch), then the re-sort. In the stage times
-  // the pass counts as integration.
+  // the pass counts as integration. The re-sort is queued before the host waits for the statistics, so
+  // that the device does not stand idle while they travel and the host queues the next kernels.
   template <class Integrate>
   StepStats finish_step(const Integrate& integrate) {
-    last_stats_ = exec_.reduce(n_, StepStats{},
-                               StepEndFunctor<D, Real, Integrate>{integrate, CellKeyFunctor<D, Real>{view()},
-                                                                  StepStatsFunctor<D, Real>{view(), params_}},
-                               CombineStats{});
+    const auto stats =
+        exec_.reduce_begin(n_, StepStats{},
+                           StepEndFunctor<D, Real, Integrate>{integrate, CellKeyFunctor<D, Real>{view()},
+                                                              StepStatsFunctor<D, Real>{view(), params_}},
+                           CombineStats{});
     lap(StageTimes::integrate);
     sort_and_permute();
+    last_stats_ = stats.get();
     lap(StageTimes::neighbours);
     if (timing_) ++times_.steps;
     return last_stats_;

@@ -63,6 +63,16 @@ class OmpExec {
     for (const T& p : partial) r = op(r, p);  // fixed order: results do not depend on scheduling
     return r;
   }
+  // The CUDA backend's reduction that the host waits for later (cuda_exec.cuh); here it is done at once.
+  template <class T>
+  struct DoneReduce {
+    T value;
+    T get() const { return value; }
+  };
+  template <class T, class F, class Op>
+  DoneReduce<T> reduce_begin(uint32_t n, T init, const F& f, const Op& op) {
+    return DoneReduce<T>{reduce(n, init, f, op)};
+  }
 
   // Stable counting sort of keys in [0, nkeys): keys are sorted in place, perm[i] is the old index of
   // the particle now at i, and key k is [cell_begin[k], cell_begin[k + 1]) (nkeys + 1 entries). (The

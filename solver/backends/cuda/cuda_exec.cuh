@@ -118,6 +118,27 @@ __global__ void __launch_bounds__(kReduceThreads) reduce_kernel(uint32_t n, T in
   if (threadIdx.x == 0) partial[blockIdx.x] = s[0];
 }
 
+// A reduction whose partial results are on their way to the host: get() waits for them (for that copy
+// only, not for work queued after it) and combines them in block order, as a synchronous one does.
+template <class T, class Op>
+class PendingReduce {
+ public:
+  PendingReduce(const T* partial, T init, Op op, cudaEvent_t copied)
+      : partial_(partial), init_(init), op_(op), copied_(copied) {}
+  T get() const {
+    cuda_check(cudaEventSynchronize(copied_), "reduce copy");
+    T r = init_;
+    for (int b = 0; b < kReduceBlocks; ++b) r = op_(r, partial_[b]);
+    return r;
+  }
+
+ private:
+  const T* partial_;
+  T init_;
+  Op op_;
+  cudaEvent_t copied_;
+};
+
 class CudaExec {
  public:
   template <class T>
@@ -126,8 +147,11 @@ class CudaExec {
   explicit CudaExec(int device) {
     cuda_check(cudaSetDevice(device), "cudaSetDevice");
     cuda_check(cudaStreamCreateWithFlags(&stream_, cudaStreamNonBlocking), "cudaStreamCreate");
+    cuda_check(cudaEventCreateWithFlags(&reduce_copied_, cudaEventDisableTiming), "cudaEventCreate");
   }
   ~CudaExec() {
+    if (reduce_host_) cudaFreeHost(reduce_host_);
+    if (reduce_copied_) cudaEventDestroy(reduce_copied_);
     if (stream_) cudaStreamDestroy(stream_);
   }
   CudaExec(const CudaExec&) = delete;
@@ -171,20 +195,27 @@ class CudaExec {
   // f(i) runs once for each i < n, so it may also write particle i's data (sph/step_end.hpp).
   template <class T, class F, class Op>
   T reduce(uint32_t n, T init, const F& f, const Op& op) {
+    return reduce_begin(n, init, f, op).get();
+  }
+  // The same, returning at once: work queued before get() runs on the device while the host waits
+  // (the step's statistics travel during the re-sort). One reduction pending at a time: the next one
+  // reuses the buffers.
+  template <class T, class F, class Op>
+  PendingReduce<T, Op> reduce_begin(uint32_t n, T init, const F& f, const Op& op) {
     const size_t bytes = kReduceBlocks * sizeof(T);
     if (reduce_bytes_ < bytes) {
       reduce_buf_ = Buffer<unsigned char>(bytes);
+      if (reduce_host_) cuda_check(cudaFreeHost(reduce_host_), "cudaFreeHost");
+      reduce_host_ = nullptr;
+      cuda_check(cudaMallocHost(&reduce_host_, bytes), "cudaMallocHost");  // pinned: the copy is asynchronous
       reduce_bytes_ = bytes;
     }
     T* partial = reinterpret_cast<T*>(reduce_buf_.data());
     reduce_kernel<<<kReduceBlocks, kReduceThreads, 0, stream_>>>(n, init, f, op, partial);
     check_launch("reduce");
-    std::vector<T> host(kReduceBlocks);
-    cuda_check(cudaMemcpyAsync(host.data(), partial, bytes, cudaMemcpyDeviceToHost, stream_), "reduce copy");
-    synchronize();
-    T r = init;
-    for (const T& p : host) r = op(r, p);
-    return r;
+    cuda_check(cudaMemcpyAsync(reduce_host_, partial, bytes, cudaMemcpyDeviceToHost, stream_), "reduce copy");
+    cuda_check(cudaEventRecord(reduce_copied_, stream_), "cudaEventRecord");
+    return PendingReduce<T, Op>(static_cast<const T*>(reduce_host_), init, op, reduce_copied_);
   }
 
   // CUB radix sort of (key, index) pairs in double-buffer mode, whose own scratch is tiny; only the bits
@@ -254,6 +285,8 @@ class CudaExec {
   static void check_launch(const char* what) { cuda_check(cudaGetLastError(), what); }
 
   cudaStream_t stream_ = nullptr;
+  cudaEvent_t reduce_copied_ = nullptr;
+  void* reduce_host_ = nullptr;
   Buffer<unsigned char> reduce_buf_, sort_temp_;
   size_t reduce_bytes_ = 0, sort_temp_bytes_ = 0;
   size_t bytes_ = 0;
