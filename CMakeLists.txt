@@ -11,6 +11,8 @@ option(POROSPH_GPU_X_ORDER_SWEEP
 option(POROSPH_GPU_ROW_MASK_SWEEP
        "CUDA sweeps can test rows into bit masks before summing (--row-masks; neighbour_loop.hpp; not yet timed on a GPU)"
        OFF)
+option(POROSPH_GPU_X_WALK_BY_CELL
+       "CUDA 3D sweeps walk x-ordered rows cell by cell, as the CPU does (neighbour_loop.hpp; not yet timed on a GPU)" OFF)
 option(POROSPH_GPU_BATCHED_SWEEP
        "CUDA fluid and wall sweeps batch each warp's accepted pairs (neighbours/batched_neighbour_loop.hpp; not yet timed)"
        OFF)

@@ -312,7 +312,17 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
 // fewer candidates than the row sweep with cells of half a support (bench/README.md). The forward walk
 // covers the own cell and those after it, the backward walk the cells before it, each through the
 // periodic wrap in x where there is one.
-template <int D, class Real, class Visit>
+//
+// ByCell: each cell's particles in a loop of their own, which has no test for the cell's end in it (GPU
+// SASS of the 3D dam break's sweep: 22 instructions per rejected candidate instead of 25), at the price
+// of lanes that wait at cell ends where a warp's particles reach different cells; the particles, their
+// order and their shifts are the same. On the GPU only with POROSPH_GPU_X_WALK_BY_CELL, until timed there.
+#if PSPH_DEVICE_CODE && !defined(POROSPH_GPU_X_WALK_BY_CELL)
+inline constexpr bool kXWalkByCell = false;
+#else
+inline constexpr bool kXWalkByCell = true;
+#endif
+template <bool ByCell = kXWalkByCell, int D, class Real, class Visit>
 PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                           const Lanes4<Real>* xr, const Vec<Real, D>& rel, Real radius2, int blocks,
                                           Visit&& visit) {
@@ -331,36 +341,61 @@ PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint
       // Particles j .. end - 1, j in cell key k (dx cells from cx), the keys after k consecutive; false
       // once one lies beyond reach.
       const auto forward = [&](uint32_t k, uint32_t j, uint32_t end, int dx) {
-        if (j >= end) return true;
-        uint32_t bound = read_only(cell_begin + k + 1);
-        at[0] = rel[0] + cell_shift(g, 0, dx, 0);
-        for (; j < end; ++j) {
-          while (j >= bound) {  // into the next non-empty cell
-            ++dx, ++k;
-            at[0] = rel[0] + cell_shift(g, 0, dx, 0);
-            bound = read_only(cell_begin + k + 1);
+        if constexpr (!ByCell) {
+          if (j >= end) return true;
+          uint32_t bound = read_only(cell_begin + k + 1);
+          at[0] = rel[0] + cell_shift(g, 0, dx, 0);
+          for (; j < end; ++j) {
+            while (j >= bound) {  // into the next non-empty cell
+              ++dx, ++k;
+              at[0] = rel[0] + cell_shift(g, 0, dx, 0);
+              bound = read_only(cell_begin + k + 1);
+            }
+            const auto& xj = read_only(xr + j);
+            if (at[0] - xj.c[0] < -along) return false;
+            visit(j, xj, at);
           }
-          const auto& xj = read_only(xr + j);
-          if (at[0] - xj.c[0] < -along) return false;
-          visit(j, xj, at);
+        } else {
+          for (; j < end; ++dx, ++k) {
+            const uint32_t bound = read_only(cell_begin + k + 1), stop = bound < end ? bound : end;
+            at[0] = rel[0] + cell_shift(g, 0, dx, 0);
+            for (; j < stop; ++j) {
+              const auto& xj = read_only(xr + j);
+              if (at[0] - xj.c[0] < -along) return false;
+              visit(j, xj, at);
+            }
+          }
         }
         return true;
       };
       // Particles j - 1 down to begin, j - 1 in cell key k (dx cells from cx), the keys before k consecutive.
       const auto backward = [&](uint32_t k, uint32_t j, uint32_t begin, int dx) {
-        if (j <= begin) return true;
-        uint32_t bound = read_only(cell_begin + k);
-        at[0] = rel[0] + cell_shift(g, 0, dx, 0);
-        while (j > begin) {
-          --j;
-          while (j < bound) {  // into the previous non-empty cell
-            --dx, --k;
-            at[0] = rel[0] + cell_shift(g, 0, dx, 0);
-            bound = read_only(cell_begin + k);
+        if constexpr (!ByCell) {
+          if (j <= begin) return true;
+          uint32_t bound = read_only(cell_begin + k);
+          at[0] = rel[0] + cell_shift(g, 0, dx, 0);
+          while (j > begin) {
+            --j;
+            while (j < bound) {  // into the previous non-empty cell
+              --dx, --k;
+              at[0] = rel[0] + cell_shift(g, 0, dx, 0);
+              bound = read_only(cell_begin + k);
+            }
+            const auto& xj = read_only(xr + j);
+            if (at[0] - xj.c[0] > along) return false;
+            visit(j, xj, at);
           }
-          const auto& xj = read_only(xr + j);
-          if (at[0] - xj.c[0] > along) return false;
-          visit(j, xj, at);
+        } else {
+          for (; j > begin; --dx, --k) {
+            const uint32_t bound = read_only(cell_begin + k), stop = bound > begin ? bound : begin;
+            at[0] = rel[0] + cell_shift(g, 0, dx, 0);
+            while (j > stop) {
+              --j;
+              const auto& xj = read_only(xr + j);
+              if (at[0] - xj.c[0] > along) return false;
+              visit(j, xj, at);
+            }
+          }
         }
         return true;
       };

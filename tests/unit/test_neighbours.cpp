@@ -184,6 +184,22 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       for_each_neighbour_within(
           grid, begin.data(), key[i], xr.data(), rel, support2, i,
           [&](uint32_t j, const Vec<double, D>&, double, double) { within.insert(j); }, which);
+      // the walk cell by cell and candidate by candidate (ByCell): the same candidates in the same order,
+      // each seen from the same point
+      std::vector<double> by_cell, by_candidate;
+      const auto trace = [](std::vector<double>& into) {
+        return [&into](uint32_t j, const Lanes4<double>&, const Vec<double, D>& at) {
+          into.push_back(j);
+          for (int d = 0; d < D; ++d) into.push_back(at[d]);
+        };
+      };
+      const uint32_t own = grid.cell_of_sort_key(key[i]);
+      const int blocks = static_cast<int>(which);
+      for_each_x_ordered_candidate<true>(grid, begin.data(), own, xr.data(), rel, support2, blocks, trace(by_cell));
+      for_each_x_ordered_candidate<false>(grid, begin.data(), own, xr.data(), rel, support2, blocks,
+                                          trace(by_candidate));
+      EXPECT_EQ(by_cell, by_candidate) << "particle " << i << ", walk in x order cell by cell";
+      EXPECT_FALSE(by_cell.empty());
       EXPECT_EQ(walked, expected) << "particle " << i << ", walk in x order";
       EXPECT_EQ(within, expected) << "particle " << i << ", pair loop in x order";
     }
