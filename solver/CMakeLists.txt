@@ -17,7 +17,11 @@ add_library(porosph_core STATIC
   run/signals.cpp
   run/simulation.cpp
   backends/backend_factory.cpp
-  backends/cpu/cpu_backend.cpp)
+  backends/cpu/cpu_backend.cpp
+  backends/cpu/omp_stepper_2d_double.cpp
+  backends/cpu/omp_stepper_3d_double.cpp
+  backends/cpu/omp_stepper_2d_float.cpp
+  backends/cpu/omp_stepper_3d_float.cpp)
 target_include_directories(porosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(porosph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 Threads::Threads PRIVATE porosph_warnings)

@@ -1,6 +1,7 @@
 // The CPU backend: the shared Stepper on OpenMP, in double precision.
-#include "backends/cpu/omp_exec.hpp"
-#include "backends/stepper_backend.hpp"
+#include <utility>
+
+#include "backends/cpu/omp_stepper.hpp"
 
 namespace porosph {
 
@@ -14,10 +15,8 @@ std::unique_ptr<Backend> make_cpu_float_backend(const PhysicsSetup& setup, int t
   if (reach == 0) reach = kReach;
   auto exec = std::make_unique<OmpExec>(threads);
   const std::string desc = "cpu-float (OpenMP, " + std::to_string(exec->threads()) + " threads, float, GPU storage)";
-  if (setup.dim == 2)
-    return std::make_unique<StepperBackend<2, float, OmpExec>>(std::move(exec), setup, desc, reach, true, sweep);
-  if (setup.dim == 3)
-    return std::make_unique<StepperBackend<3, float, OmpExec>>(std::move(exec), setup, desc, reach, true, sweep);
+  if (setup.dim == 2) return OmpStepper<2, float>::make(std::move(exec), setup, desc, reach, true, sweep);
+  if (setup.dim == 3) return OmpStepper<3, float>::make(std::move(exec), setup, desc, reach, true, sweep);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 
@@ -29,10 +28,9 @@ std::unique_ptr<Backend> make_cpu_backend(const PhysicsSetup& setup, int threads
     // In 2D only corner cells can be skipped (11-17 % of the candidates), and the per-row tests cost this
     // sweep more than that: 3-4 % on each 2D benchmark (bench/RESULTS.md). 3D gains from culling.
     sweep.cull = false;
-    return std::make_unique<StepperBackend<2, double, OmpExec>>(std::move(exec), setup, desc, reach, false, sweep);
+    return OmpStepper<2, double>::make(std::move(exec), setup, desc, reach, false, sweep);
   }
-  if (setup.dim == 3)
-    return std::make_unique<StepperBackend<3, double, OmpExec>>(std::move(exec), setup, desc, reach, false, sweep);
+  if (setup.dim == 3) return OmpStepper<3, double>::make(std::move(exec), setup, desc, reach, false, sweep);
   throw std::invalid_argument("dimension must be 2 or 3");
 }
 

@@ -1,0 +1,3 @@
+#include "backends/cpu/omp_stepper_make.hpp"
+
+template struct porosph::OmpStepper<2, float>;
