@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the CPU code with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan, build-asan/) and
-# runs the unit tests, the transport and term-set validation tests (double backend), a short multiphase
-# run and the command-line checks under them. Any report fails the script.
+# runs the unit tests, the transport and term-set validation tests (double and cpu-float backends), a
+# short multiphase run and the command-line checks under them. Any report fails the script.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
@@ -18,9 +18,11 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 build-asan/tests/unit_tests --gtest_brief=1
 build-asan/tests/multiphase_unit_tests --gtest_brief=1
 # The validation tests that read written series back (one read its frame through a dangling reference
-# and passed for weeks without ASan) and the term-set sums: about a minute. The channel-flow and
-# rest-box cases would add 6 minutes under ASan for code these already run, so they stay in ctest only.
-build-asan/tests/validation_tests --gtest_brief=1 --gtest_filter='Backends/Transport.*/cpu:Backends/TermSets.*/cpu:TermSetOf.*'
+# and passed for weeks without ASan) and the term-set sums, on the double backend and on cpu-float (the
+# GPU's storage and loops: cell-relative positions, x-ordered and masked row walks): about two minutes.
+# The channel-flow and rest-box cases would add minutes under ASan for code these already run, so they
+# stay in ctest only.
+build-asan/tests/validation_tests --gtest_brief=1 --gtest_filter='Backends/Transport.*/cpu*:Backends/TermSets.*/cpu*:TermSetOf.*:BackendAgreement.CpuFloatLoopVariants*:BackendAgreement.CpuFloatXOrderIn3D'
 # a few steps of a two-phase case with pairwise forces, a contact angle, shifting and adaptive h
 mp=$(mktemp -d)
 trap 'rm -rf "$mp"' EXIT
