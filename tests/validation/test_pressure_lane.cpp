@@ -18,9 +18,16 @@ using namespace porosph::test;
 
 namespace {
 
+// The state array called name (const or not, as the state), or nullptr.
+template <class State>
+auto find_array(State& st, const std::string& name) -> decltype(&st.arrays.front()) {
+  for (auto& a : st.arrays)
+    if (a.name == name) return &a;
+  return nullptr;
+}
+
 const StateArray& array(const StepperState& st, const std::string& name) {
-  for (const auto& a : st.arrays)
-    if (a.name == name) return a;
+  if (const StateArray* a = find_array(st, name)) return *a;
   throw std::runtime_error("no state array " + name);
 }
 
@@ -50,9 +57,7 @@ double worst_pressure_error(const StepperState& st, const PhysicsSetup& physics,
   const auto s = make_sph_params<2, double>(physics);
   const StateArray &xr = array(st, "position_density"), &vp = array(st, "velocity_pressure"), &tag = array(st, "tag"),
                    &mass = array(st, "mass");
-  const StateArray* ref_volume = nullptr;
-  for (const auto& a : st.arrays)
-    if (a.name == "ref_volume") ref_volume = &a;
+  const StateArray* ref_volume = find_array(st, "ref_volume");
   double worst = 0;
   fluid = 0;
   for (uint32_t i = 0; i < st.n; ++i) {
@@ -107,9 +112,7 @@ TEST_P(PressureLane, HoldsTheEosPressureOfEveryFluidParticle) {
 
     // A checkpoint whose pressures are stale (as an older version wrote them): restored, they are the EOS's.
     StepperState st = be->save_state();
-    StateArray* vp = nullptr;
-    for (auto& a : st.arrays)
-      if (a.name == "velocity_pressure") vp = &a;
+    StateArray* vp = find_array(st, "velocity_pressure");
     ASSERT_NE(vp, nullptr);
     for (uint32_t i = 0; i < st.n; ++i) {
       unsigned char* w = vp->bytes.data() + size_t(i) * vp->element_size + 3 * (vp->element_size / 4);
