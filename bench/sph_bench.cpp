@@ -80,6 +80,10 @@ int main(int argc, char** argv) {
     std::printf("steps       %d timed after %d warm-up, dt = %.4g s\n", steps, warmup, dt);
     std::printf("wall time   %.3f s, %.3f ms/step\n", wall, 1e3 * wall / steps);
     std::printf("throughput  %.4g particle-steps/s\n", n * steps / wall);
+    // exact (hexadecimal) extremes after the timed steps: two builds that must visit the same pairs in the
+    // same order show the same digits
+    std::printf("state       max |v|^2 %a, max |a|^2 %a, rho/rho0 %a .. %a\n", st.v_max2, st.a_max2, st.rho_min,
+                st.rho_max);
     std::printf("memory      %.1f bytes/particle (%.3g GB held by the backend)\n", backend->memory_bytes() / n,
                 backend->memory_bytes() / 1e9);
     std::printf("stages (ms/step, synchronised):");
