@@ -5,7 +5,9 @@
 # ignore); on the GPU machine: PREBUILT_TAR=DIR/bin.tar.xz bench/run_gpu.sh, carrying DIR.
 # The default build for sm_90 (tests, benchmark, roofline, solver) and, for the 'variants' part, the
 # benchmark alone with the sweeps that are compiled only on request. libstdc++ is linked statically and
-# libgomp travels along, so the binaries start on the GPU machine's own distribution.
+# libgomp travels along, so the binaries start on the GPU machine's own distribution. PREBUILD_CMAKE_ARGS
+# (words) go to both configurations, for example -DPOROSPH_GPU_X_WALK_BY_CELL=ON to test a loop that is
+# off by default; the options take the given values or, when not given, their defaults.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=$(realpath -m "${1:-$root/.gpu}")
@@ -15,11 +17,16 @@ cd "$root"
 common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPOROSPH_ENABLE_GMSH=OFF
   "-DCMAKE_EXE_LINKER_FLAGS=-static-libstdc++ -static-libgcc")
 jobs=$(nproc)
+# shellcheck disable=SC2206
+extra=(${PREBUILD_CMAKE_ARGS:-})
+# an option given once stays in CMake's cache: back to its default when not given now
+[[ " ${extra[*]} " == *" -DPOROSPH_GPU_X_WALK_BY_CELL="* ]] || extra+=(-DPOROSPH_GPU_X_WALK_BY_CELL=OFF)
 echo "prebuild: default build (build-gpu)"
-cmake -S . -B build-gpu "${common[@]}" >/dev/null
+cmake -S . -B build-gpu "${common[@]}" "${extra[@]}" >/dev/null
 cmake --build build-gpu -j "$jobs" --target "${gpu_targets[@]}"
 echo "prebuild: variant sweeps (build-gpu-variants)"
-cmake -S . -B build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF "${gpu_variant_options[@]}" >/dev/null
+cmake -S . -B build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF "${gpu_variant_options[@]}" "${extra[@]}" \
+  >/dev/null
 cmake --build build-gpu-variants -j "$jobs" --target porosph-bench
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
@@ -34,6 +41,7 @@ gomp=$(ldd build-gpu/bench/porosph-bench | awk '/libgomp/ {print $3}')
 [ -n "$gomp" ] && cp "$gomp" "$stage/" && cp "$gomp" "$stage/variants/"
 strip "${gpu_targets[@]/#/$stage/}" "$stage"/variants/porosph-bench
 git rev-parse --short HEAD >"$stage/COMMIT"
+[ -n "${PREBUILD_CMAKE_ARGS:-}" ] && echo "+ $PREBUILD_CMAKE_ARGS" >>"$stage/COMMIT"
 git diff --quiet HEAD || echo "+ uncommitted changes" >>"$stage/COMMIT"
 mkdir -p "$dir"
 tar -cJf "$dir/bin.tar.xz" -C "$stage" .
