@@ -40,10 +40,6 @@ class Stepper {
         species_(exec, species),
         fixed_terms_(fixed_terms) {}
 
-  void set_params(const SphParams<D, Real>& params) {
-    params_ = params;
-    refresh_pressures();  // another EOS gives the same densities other pressures
-  }
   const SphParams<D, Real>& params() const { return params_; }
   uint32_t size() const { return n_; }
   // The terms the fluid sweeps are built for: a fixed set only for particles of one mass (sph/term_set.hpp).
