@@ -6,16 +6,12 @@ option(POROSPH_BUILD_TESTS "Build the test suite" ON)
 option(POROSPH_BUILD_BENCH "Build the benchmarks" ON)
 option(POROSPH_ENABLE_GMSH "Build porosph-mesh when gmsh's C++ API is found" ON)
 set(POROSPH_CUDA_ARCHITECTURES "90" CACHE STRING "GPU architectures for the CUDA backend (90: H100/H200)")
-option(POROSPH_GPU_X_ORDER_SWEEP
-       "CUDA sweeps can walk x-ordered rows (--x-order; neighbours/neighbour_loop.hpp; not yet timed on a GPU)" OFF)
-option(POROSPH_GPU_ROW_MASK_SWEEP
-       "CUDA sweeps can test rows into bit masks before summing (--row-masks; neighbour_loop.hpp; not yet timed on a GPU)"
-       OFF)
-option(POROSPH_GPU_X_WALK_BY_CELL
-       "CUDA 3D sweeps walk x-ordered rows cell by cell, as the CPU does (neighbour_loop.hpp; not yet timed on a GPU)" OFF)
+# Loops kept for comparison, compiled into the CUDA sweeps only on request; each was timed slower than
+# the default build's on a GPU (bench/README.md).
+option(POROSPH_GPU_X_ORDER_SWEEP "CUDA 2D sweeps can walk x-ordered rows too (--x-order; neighbour_loop.hpp)" OFF)
+option(POROSPH_GPU_ROW_MASK_SWEEP "CUDA sweeps can test rows into bit masks before summing (--row-masks)" OFF)
 option(POROSPH_GPU_BATCHED_SWEEP
-       "CUDA fluid and wall sweeps batch each warp's accepted pairs (neighbours/batched_neighbour_loop.hpp; not yet timed)"
-       OFF)
+       "CUDA fluid and wall sweeps batch each warp's accepted pairs (neighbours/batched_neighbour_loop.hpp)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -313,15 +313,12 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
 // covers the own cell and those after it, the backward walk the cells before it, each through the
 // periodic wrap in x where there is one.
 //
-// ByCell: each cell's particles in a loop of their own, which has no test for the cell's end in it (GPU
-// SASS of the 3D dam break's sweep: 22 instructions per rejected candidate instead of 25), at the price
-// of lanes that wait at cell ends where a warp's particles reach different cells; the particles, their
-// order and their shifts are the same. On the GPU only with POROSPH_GPU_X_WALK_BY_CELL, until timed there.
-#if PSPH_DEVICE_CODE && !defined(POROSPH_GPU_X_WALK_BY_CELL)
-inline constexpr bool kXWalkByCell = false;
-#else
-inline constexpr bool kXWalkByCell = true;
-#endif
+// ByCell: each cell's particles in a loop of their own, which has no test for the cell's end in it; the
+// particles, their order and their shifts are the same. The host's walk (5 % fewer instructions on the
+// cpu-float 3D dam break). Not the GPU's: there a rejected candidate takes 22 SASS instructions instead of
+// 25, but the lanes that wait at cell ends, where a warp's particles reach different cells, made the 3D
+// sweeps 13-15 % slower (H200, bench/RESULTS.md 2026-12-24).
+inline constexpr bool kXWalkByCell = !PSPH_DEVICE_CODE;
 template <bool ByCell = kXWalkByCell, int D, class Real, class Visit>
 PSPH_HD void for_each_x_ordered_candidate(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
                                           const Lanes4<Real>* xr, const Vec<Real, D>& rel, Real radius2, int blocks,
