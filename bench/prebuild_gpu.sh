@@ -6,8 +6,8 @@
 # The default build for sm_90 (tests, benchmark, roofline, solver) and, for the 'variants' part, the
 # benchmark alone with the sweeps that are compiled only on request. libstdc++ is linked statically and
 # libgomp travels along, so the binaries start on the GPU machine's own distribution. PREBUILD_CMAKE_ARGS
-# (words) go to both configurations, for example -DPOROSPH_GPU_X_WALK_BY_CELL=ON to test a loop that is
-# off by default; the options take the given values or, when not given, their defaults.
+# (words) go to both configurations, for example to run the GPU tests on a loop that is off by default;
+# a build whose arguments differ from its last ones is configured afresh, so that none stays cached.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=$(realpath -m "${1:-$root/.gpu}")
@@ -19,14 +19,19 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPO
 jobs=$(nproc)
 # shellcheck disable=SC2206
 extra=(${PREBUILD_CMAKE_ARGS:-})
-# an option given once stays in CMake's cache: back to its default when not given now
-[[ " ${extra[*]} " == *" -DPOROSPH_GPU_X_WALK_BY_CELL="* ]] || extra+=(-DPOROSPH_GPU_X_WALK_BY_CELL=OFF)
+# configure DIR ARGS...: with a fresh cache where PREBUILD_CMAKE_ARGS differ from DIR's last ones
+configure() {
+  local dir=$1 fresh=()
+  shift
+  [ "$(cat "$dir/prebuild-args" 2>/dev/null)" = "${PREBUILD_CMAKE_ARGS:-}" ] || fresh=(--fresh)
+  cmake "${fresh[@]}" -S . -B "$dir" "$@" "${extra[@]}" >/dev/null
+  echo "${PREBUILD_CMAKE_ARGS:-}" >"$dir/prebuild-args"
+}
 echo "prebuild: default build (build-gpu)"
-cmake -S . -B build-gpu "${common[@]}" "${extra[@]}" >/dev/null
+configure build-gpu "${common[@]}"
 cmake --build build-gpu -j "$jobs" --target "${gpu_targets[@]}"
 echo "prebuild: variant sweeps (build-gpu-variants)"
-cmake -S . -B build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF "${gpu_variant_options[@]}" "${extra[@]}" \
-  >/dev/null
+configure build-gpu-variants "${common[@]}" -DPOROSPH_BUILD_TESTS=OFF "${gpu_variant_options[@]}"
 cmake --build build-gpu-variants -j "$jobs" --target porosph-bench
 stage=$(mktemp -d)
 trap 'rm -rf "$stage"' EXIT
