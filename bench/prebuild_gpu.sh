@@ -19,11 +19,12 @@ common=(-G Ninja -DCMAKE_BUILD_TYPE=Release -DPOROSPH_CUDA_ARCHITECTURES=90 -DPO
 jobs=$(nproc)
 # shellcheck disable=SC2206
 extra=(${PREBUILD_CMAKE_ARGS:-})
-# configure DIR ARGS...: with a fresh cache where PREBUILD_CMAKE_ARGS differ from DIR's last ones
+# configure DIR ARGS...: with a fresh cache where PREBUILD_CMAKE_ARGS differ from DIR's last ones (or DIR
+# was not configured by this script, whose arguments are then unknown)
 configure() {
   local dir=$1 fresh=()
   shift
-  [ "$(cat "$dir/prebuild-args" 2>/dev/null)" = "${PREBUILD_CMAKE_ARGS:-}" ] || fresh=(--fresh)
+  [ "$(cat "$dir/prebuild-args" 2>/dev/null || echo "(unknown)")" = "${PREBUILD_CMAKE_ARGS:-}" ] || fresh=(--fresh)
   cmake "${fresh[@]}" -S . -B "$dir" "$@" "${extra[@]}" >/dev/null
   echo "${PREBUILD_CMAKE_ARGS:-}" >"$dir/prebuild-args"
 }
