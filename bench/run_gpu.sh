@@ -59,9 +59,10 @@ case "$porosph" in /*) ;; *) porosph="$root/$porosph" ;; esac
 
 # timed COMMAND...: one benchmark run (COMMAND: porosph-bench, a case and its options, perhaps behind
 # timeout) with the protocol of bench/RESULTS.md, 200 timed steps (STEPS) after 20 warm-up, its output
-# into the summary; timed_tail the same, its last four lines only (throughput, memory, stages).
+# into the summary; timed_tail the same, its last five lines only (wall time, throughput, state, memory,
+# stages).
 timed() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tee -a "$out/summary.txt"; }
-timed_tail() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tail -4 | tee -a "$out/summary.txt"; }
+timed_tail() { "$@" --device cuda --steps "${STEPS:-200}" --warmup 20 2>&1 | tail -5 | tee -a "$out/summary.txt"; }
 
 # nsight_compute PART: the path of Nsight Compute's ncu; fails, saying so in the summary, where there is none.
 nsight_compute() {
