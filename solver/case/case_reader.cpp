@@ -251,8 +251,11 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
       ph.xsph_eps = pt.number_or("xsph", 0.0);
       require(ph.xsph_eps >= 0 && ph.xsph_eps <= 1, pt, "xsph", "must be in [0, 1] (0: off)");
       const std::string dd = pt.string_or("density_diffusion", "none");
-      require(dd == "none" || dd == "molteni", pt, "density_diffusion", "must be \"none\" or \"molteni\"");
-      ph.density_diffusion = dd == "molteni" ? DensityDiffusion::molteni : DensityDiffusion::none;
+      require(dd == "none" || dd == "molteni" || dd == "fourtakas", pt, "density_diffusion",
+              "must be \"none\", \"molteni\" or \"fourtakas\"");
+      ph.density_diffusion = dd == "molteni"     ? DensityDiffusion::molteni
+                             : dd == "fourtakas" ? DensityDiffusion::fourtakas
+                                                 : DensityDiffusion::none;
       ph.delta = pt.number_or("delta", 0.1);
       require(ph.delta >= 0, pt, "delta", "must be >= 0");
       read_multiphase_physics(pt, c);

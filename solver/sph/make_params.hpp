@@ -48,6 +48,12 @@ SphParams<D, Real> make_sph_params(const PhysicsSetup& s) {
   p.xsph_eps = static_cast<Real>(s.xsph_eps);
   p.density_diffusion = s.density_diffusion;
   p.delta_h_c0 = static_cast<Real>(s.delta * s.h * s.max_c0());
+  for (int i = 0; i < p.n_phases; ++i)
+    for (int d = 0; d < D; ++d) {
+      const double c0 = static_cast<double>(p.phase[i].eos.c0);  // the EOS's, which a shared B changes
+      p.hydrostatic_gradient[i][d] =
+          s.periodic[d] ? Real(0) : static_cast<Real>(s.phases[i].rho0 * s.gravity[d] / (c0 * c0));
+    }
   p.search2 = static_cast<Real>(s.support() * s.support());
   p.mp = make_multiphase_params<D, Real>(s);
   return p;

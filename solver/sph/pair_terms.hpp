@@ -103,9 +103,13 @@ struct PairTerms {
     drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * v_dot_r;
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
-    if (flow().molteni) {
+    if (flow().density_diffusion != DensityDiffusion::none) {
       const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
-      const Real dd = density_diffusion_pair(delta_h_c0, nb.m, rho_i, nb.rho, laplacian_weight(k.f, r2, k.inv_eta2));
+      const Real difference = flow().density_diffusion == DensityDiffusion::fourtakas
+                                  ? dynamic_density_difference(rho_i, nb.rho, s.hydrostatic_gradient[phase_i], rij)
+                                  : density_difference(rho_i, nb.rho);
+      const Real dd =
+          density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_weight(k.f, r2, k.inv_eta2));
       drho += nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
     }
   }

@@ -45,6 +45,9 @@ struct SphParams {
   Real xsph_eps;
   DensityDiffusion density_diffusion;
   Real delta_h_c0;  // delta * h * c0 of density diffusion
+  // Fourtakas' hydrostatic density gradient rho0 g / c0^2 of each phase (physics/density_diffusion.hpp),
+  // zero along periodic directions, whose density has no hydrostatic profile
+  Vec<Real, D> hydrostatic_gradient[kMaxPhases];
 
   MultiphaseParams<D, Real> mp;
 };

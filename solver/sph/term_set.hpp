@@ -11,21 +11,23 @@
 namespace porosph {
 
 enum class TermSet : int {
-  any,            // every switch from the case, the multiphase terms included
-  no_multiphase,  // no multiphase term (adaptive h, walls of several phases, harmonic viscosity, pairwise
-                  // forces, shifting); the other switches from the case
-  free_surface,   // one phase, no multiphase term, Monaghan pressure, standard continuity, artificial
-                  // viscosity and Molteni density diffusion; no laminar viscosity, no XSPH, walls at
-                  // rest (dam breaks)
-  viscous,        // one phase, no multiphase term, Monaghan pressure, standard continuity, laminar
-                  // viscosity; no artificial viscosity, no density diffusion, no XSPH, walls at rest
-                  // (pore flow)
+  any,                     // every switch from the case, the multiphase terms included
+  no_multiphase,           // no multiphase term (adaptive h, walls of several phases, harmonic viscosity, pairwise
+                           // forces, shifting); the other switches from the case
+  free_surface,            // one phase, no multiphase term, Monaghan pressure, standard continuity, artificial
+                           // viscosity and Molteni density diffusion; no laminar viscosity, no XSPH, walls at
+                           // rest (dam breaks)
+  free_surface_fourtakas,  // the same with Fourtakas' density diffusion
+  viscous,                 // one phase, no multiphase term, Monaghan pressure, standard continuity, laminar
+                           // viscosity; no artificial viscosity, no density diffusion, no XSPH, walls at rest
+                           // (pore flow)
 };
 
 // The switches of the terms that every case may have (the multiphase ones aside), and whether a wall
 // moves (its prescribed velocity enters the continuity equation).
 struct FlowSwitches {
-  bool laminar, artificial, xsph, molteni;
+  bool laminar, artificial, xsph;
+  DensityDiffusion density_diffusion;
   PressureForm pressure;
   ContinuityForm continuity;
   bool moving_walls;
@@ -35,8 +37,7 @@ struct FlowSwitches {
 // A case's flow switches, from its SphParams.
 template <int D, class Real>
 PSPH_HD FlowSwitches flow_switches(const SphParams<D, Real>& s) {
-  return {s.laminar,       s.artificial,      s.xsph,        s.density_diffusion == DensityDiffusion::molteni,
-          s.pressure_form, s.continuity_form, s.moving_walls};
+  return {s.laminar, s.artificial, s.xsph, s.density_diffusion, s.pressure_form, s.continuity_form, s.moving_walls};
 }
 
 // What a sweep built for a set knows of the case's switches.
@@ -49,17 +50,20 @@ struct TermSwitches {
 PSPH_HD constexpr TermSwitches switches_of(TermSet t) {
   constexpr PressureForm mon = PressureForm::symmetric;
   constexpr ContinuityForm std_c = ContinuityForm::standard;
+  constexpr DensityDiffusion none = DensityDiffusion::none;
   switch (t) {
     case TermSet::free_surface:
-      return {false, true, {false, true, false, true, mon, std_c, false}};
+      return {false, true, {false, true, false, DensityDiffusion::molteni, mon, std_c, false}};
+    case TermSet::free_surface_fourtakas:
+      return {false, true, {false, true, false, DensityDiffusion::fourtakas, mon, std_c, false}};
     case TermSet::viscous:
-      return {false, true, {true, false, false, false, mon, std_c, false}};
+      return {false, true, {true, false, false, none, mon, std_c, false}};
     case TermSet::no_multiphase:
-      return {false, false, {false, false, false, false, mon, std_c, false}};
+      return {false, false, {false, false, false, none, mon, std_c, false}};
     case TermSet::any:
       break;
   }
-  return {true, false, {false, false, false, false, mon, std_c, false}};
+  return {true, false, {false, false, false, none, mon, std_c, false}};
 }
 
 // Whether a case needs the multiphase terms of the fluid sweeps.
@@ -76,7 +80,7 @@ template <int D, class Real>
 TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true) {
   if (has_multiphase_terms(s)) return TermSet::any;
   if (fixed && s.n_phases == 1)
-    for (const TermSet t : {TermSet::free_surface, TermSet::viscous})
+    for (const TermSet t : {TermSet::free_surface, TermSet::free_surface_fourtakas, TermSet::viscous})
       if (flow_switches(s) == switches_of(t).flow) return t;
   return TermSet::no_multiphase;
 }
@@ -92,6 +96,8 @@ void with_term_set(TermSet t, F&& f) {
       return f(TermSetConstant<TermSet::no_multiphase>{});
     case TermSet::free_surface:
       return f(TermSetConstant<TermSet::free_surface>{});
+    case TermSet::free_surface_fourtakas:
+      return f(TermSetConstant<TermSet::free_surface_fourtakas>{});
     case TermSet::viscous:
       return f(TermSetConstant<TermSet::viscous>{});
     case TermSet::any:

@@ -77,9 +77,40 @@ TEST(Operators, DensityDiffusionIsALaplacian) {
       if (!i && !j) continue;
       const double rx = -i, ry = -j, r2 = rx * rx + ry * ry, f = k.f(r2);
       const double rho_j = 1.0 + j * j * dp * dp;  // rho = 1 + y^2
-      s += density_diffusion_pair(1.0, dp * dp * rho_j, 1.0, rho_j, laplacian_weight(f, r2, 1.0 / eta2));
+      s += density_diffusion_pair(1.0, dp * dp * rho_j, rho_j, density_difference(1.0, rho_j),
+                                  laplacian_weight(f, r2, 1.0 / eta2));
     }
   EXPECT_NEAR(s, 2.0, 0.01);
+}
+
+// Fourtakas et al. 2019 on a hydrostatic density field rho = rho0 + grad_H . r: below a free surface (the
+// lattice cut off above i), where Molteni's term diffuses the gradient, the dynamic difference is zero for
+// every pair; in a full neighbourhood a curvature on top of it still diffuses as the Laplacian.
+TEST(Operators, FourtakasDiffusionLeavesTheHydrostaticProfile) {
+  const double dp = 1.0, h = 2.0, eta2 = 0.01 * h * h, rho0 = 1000;
+  const auto k = Wendland<2, double>::make(h);
+  const Vec<double, 2> grad_h{{0.0, -rho0 * 9.81 / (10.0 * 10.0)}};  // rho0 g / c0^2, g = -9.81 along y
+  const auto rho_at = [&](double x, double y) { return rho0 + grad_h[0] * x + grad_h[1] * y; };
+  for (const bool curved : {false, true}) {
+    double molteni = 0, fourtakas = 0;
+    for (int i = -5; i <= 5; ++i)
+      for (int j = -5; j <= 5; ++j) {
+        if ((!i && !j) || (!curved && j > 0)) continue;  // flat: i at the free surface
+        const Vec<double, 2> r_j{{double(i), double(j)}}, rij{{-r_j[0], -r_j[1]}};
+        const double r2 = norm2(rij), f = k.f(r2), wt = laplacian_weight(f, r2, 1.0 / eta2);
+        const double rho_j = rho_at(r_j[0], r_j[1]) + (curved ? j * j * dp * dp : 0.0);  // + y^2
+        const double rho_i = rho_at(0, 0), m_j = dp * dp * rho_j;
+        molteni += density_diffusion_pair(1.0, m_j, rho_j, density_difference(rho_i, rho_j), wt);
+        fourtakas += density_diffusion_pair(1.0, m_j, rho_j, dynamic_density_difference(rho_i, rho_j, grad_h, rij), wt);
+      }
+    if (curved) {
+      EXPECT_NEAR(fourtakas, 2.0, 0.01);  // the Laplacian of y^2 alone
+    } else {
+      EXPECT_NEAR(fourtakas, 0.0, 1e-12);
+      // Molteni's: the one-sided sum of the gradient, about |grad_H| / h (0.05 here)
+      EXPECT_GT(std::abs(molteni), 0.1 * std::abs(grad_h[1]) / h);
+    }
+  }
 }
 
 TEST(Operators, AdamiWallPressureIsHydrostatic) {
