@@ -123,6 +123,11 @@ TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
   const CaseRun runs[] = {
       // 0.1 s of the collapse (CFL 0.16; free fall from 2 m reaches 6.3 m/s)
       {source_root() / "bench" / "dambreak2d", {"particles.dp=0.04", "time.dt=1e-4"}, 1000, 6.3, TermSet::free_surface},
+      {source_root() / "bench" / "dambreak2d",
+       {"particles.dp=0.04", "time.dt=1e-4", "physics.density_diffusion=\"fourtakas\""},
+       1000,
+       6.3,
+       TermSet::free_surface_fourtakas},
       {source_root() / "tutorials" / "poiseuille",
        {"particles.dp=5e-5", "time.dt=1.5e-5"},
        300,
@@ -164,6 +169,8 @@ TEST(TermSetOf, EverySwitchMustMatch) {
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.xsph_eps = 0.5; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.laminar = true; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.density_diffusion = DensityDiffusion::none; }), TermSet::no_multiphase);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.density_diffusion = DensityDiffusion::fourtakas; }),
+            TermSet::free_surface_fourtakas);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.pressure_form = PressureForm::colagrossi; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.continuity_form = ContinuityForm::colagrossi; }), TermSet::no_multiphase);
   EXPECT_EQ(set_of([](PhysicsSetup& p) { p.phases.push_back(p.phases[0]); }), TermSet::any);  // walls of two phases
