@@ -46,6 +46,7 @@ set_tests_properties(foam_unit PROPERTIES LABELS unit)
 
 add_executable(validation_tests
   validation/test_rest_box.cpp
+  validation/test_still_water.cpp
   validation/test_channel_flows.cpp
   validation/test_backend_agreement.cpp
   validation/test_term_sets.cpp
