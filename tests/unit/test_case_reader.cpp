@@ -4,6 +4,7 @@
 
 #include "case/case_config.hpp"
 #include "case/particle_builder.hpp"
+#include "sph/make_params.hpp"
 #include "support/case_text.hpp"
 
 using namespace porosph;
@@ -108,6 +109,21 @@ TEST(CaseReader, OverridesReplaceValues) {
   EXPECT_DOUBLE_EQ(c.physics.gravity[1], -9.81);
   EXPECT_THROW(read_case(dir.path(), {"particles.dp"}), CaseError);
   EXPECT_THROW(read_case(dir.path(), {"particles.dp=[[["}), CaseError);
+}
+
+// Fourtakas' term reads from its name; its hydrostatic gradient rho0 g / c0^2 has no part along a periodic
+// direction, whose density has no hydrostatic profile.
+TEST(CaseReader, DensityDiffusionForms) {
+  TempDir dir("case");
+  dir.write("case.toml",
+            std::string(kValid) + "[physics]\ngravity = [-1.0, -9.81]\ndensity_diffusion = \"fourtakas\"\n");
+  const CaseConfig c = read_case(dir.path());
+  EXPECT_EQ(c.physics.density_diffusion, DensityDiffusion::fourtakas);
+  const auto s = make_sph_params<2, double>(c.physics);
+  EXPECT_EQ(s.hydrostatic_gradient[0][0], 0.0);  // x is periodic
+  EXPECT_DOUBLE_EQ(s.hydrostatic_gradient[0][1], 1000 * -9.81 / (10.0 * 10.0));
+  expect_error(std::string(kValid) + "[physics]\ndensity_diffusion = \"delta\"\n",
+               {"physics.density_diffusion", "\"none\", \"molteni\" or \"fourtakas\""});
 }
 
 TEST(CaseReader, FluidRegionsAndWallsFollowTheLatticeRules) {
