@@ -1,5 +1,6 @@
 #pragma once
 // Helpers shared by the tests: temporary case directories, running a case in-process, reading frames.
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -33,6 +34,22 @@ struct Frame {
   std::vector<double> coord(int d) const;
   std::vector<bool> fluid() const;
 };
+
+// Relative L2 error of array `name` of the fluid particles against exact(x), over those with keep(x).
+template <class Exact, class Keep>
+double fluid_error(const Frame& fr, const std::string& name, int axis, Exact exact, Keep keep) {
+  const auto x = fr.coord(axis);
+  const auto c = fr.column(name);
+  const auto fluid = fr.fluid();
+  double num = 0, den = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    if (!fluid[i] || !keep(x[i])) continue;
+    const double e = exact(x[i]);
+    num += (c[i] - e) * (c[i] - e);
+    den += e * e;
+  }
+  return std::sqrt(num / den);
+}
 
 // All frames listed in out_dir/series.pvd, in order.
 std::vector<Frame> read_series(const std::filesystem::path& out_dir);

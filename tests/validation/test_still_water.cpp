@@ -68,22 +68,19 @@ StillWater still_water(const std::string& diffusion, const std::string& device) 
   run_quietly(dir.path(), {}, dir.path() / "out", device);
   const auto frames = read_series(dir.path() / "out");
   EXPECT_EQ(frames.size(), 2u);
+  const auto surface = [](const Frame& fr) {
+    const auto fluid = fr.fluid();
+    const auto y = fr.coord(1);
+    double top = 0;
+    for (size_t i = 0; i < y.size(); ++i)
+      if (fluid[i]) top = std::max(top, y[i]);
+    return top;
+  };
   StillWater r{};
-  double top[2] = {0, 0};
-  for (size_t k = 0; k < frames.size() && k < 2; ++k) {
-    const auto fluid = frames[k].fluid();
-    const auto y = frames[k].coord(1), p = frames[k].column("pressure");
-    double e2 = 0, n2 = 0;
-    for (size_t i = 0; i < y.size(); ++i) {
-      if (!fluid[i]) continue;
-      top[k] = std::max(top[k], y[i]);
-      const double exact = kRho0 * kG * (kDepth - y[i]);
-      e2 += (p[i] - exact) * (p[i] - exact);
-      n2 += exact * exact;
-    }
-    r.pressure_error = std::sqrt(e2 / n2);
-  }
-  r.surface_rise = (top[1] - top[0]) / kDp;
+  if (frames.size() < 2) return r;
+  r.pressure_error = fluid_error(
+      frames.back(), "pressure", 1, [](double y) { return kRho0 * kG * (kDepth - y); }, [](double) { return true; });
+  r.surface_rise = (surface(frames.back()) - surface(frames.front())) / kDp;
   std::printf("    %s: pressure error %.3e, surface rise %.3f dp after 3 s\n", diffusion.c_str(), r.pressure_error,
               r.surface_rise);
   return r;

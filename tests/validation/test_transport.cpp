@@ -33,22 +33,6 @@ double drift(const std::vector<double>& v) {
   return d / std::abs(v.front());
 }
 
-// Relative L2 error of array `name` of the fluid particles against exact(x), over those with keep(x).
-template <class Exact, class Keep>
-double fluid_error(const Frame& fr, const std::string& name, int axis, Exact exact, Keep keep) {
-  const auto x = fr.coord(axis);
-  const auto c = fr.column(name);
-  const auto fluid = fr.fluid();
-  double num = 0, den = 0;
-  for (size_t i = 0; i < x.size(); ++i) {
-    if (!fluid[i] || !keep(x[i])) continue;
-    const double e = exact(x[i]);
-    num += (c[i] - e) * (c[i] - e);
-    den += e * e;
-  }
-  return std::sqrt(num / den);
-}
-
 double fluid_mean(const Frame& fr, const std::string& name) {
   const auto c = fr.column(name);
   const auto fluid = fr.fluid();
