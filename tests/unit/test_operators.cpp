@@ -67,6 +67,17 @@ TEST(Operators, ArtificialViscosityActsOnApproachOnly) {
   EXPECT_LT(artificial_viscosity_pair(0.1, 1.0, 1.0, 10.0, 10.0, 1000.0, 1000.0, -0.5, 1.0, 0.01), 0.0);
 }
 
+TEST(Operators, ArtificialViscosityIsMonaghans) {
+  // -m_j Pi_ij with Pi_ij = -alpha cbar mu_ij / rhobar, mu_ij = h v.r / (r^2 + eta^2), written out with
+  // unequal sound speeds and densities (the pair function folds the two divisions into one).
+  const double alpha = 0.1, h = 0.02, mj = 3.5e-3, ci = 12.0, cj = 9.0, ri = 1003.0, rj = 996.5;
+  const double v_dot_r = -2.5e-4, r2 = 6.4e-4, eta2 = 0.01 * h * h;
+  const double mu = h * v_dot_r / (r2 + eta2);
+  const double pi_ij = -alpha * 0.5 * (ci + cj) * mu / (0.5 * (ri + rj));
+  EXPECT_NEAR(artificial_viscosity_pair(alpha, h, mj, ci, cj, ri, rj, v_dot_r, r2, eta2), -mj * pi_ij,
+              1e-14 * mj * std::abs(pi_ij));
+}
+
 TEST(Operators, DensityDiffusionIsALaplacian) {
   // Molteni-Colagrossi term with delta h c0 = 1 on rho = y^2 around a lattice point: Laplacian 2.
   const double dp = 1.0, h = 2.0, eta2 = 0.01 * h * h;
