@@ -66,9 +66,9 @@ PSPH_HD Real artificial_viscosity_pair(Real alpha, Real h, Real m_j, Real c_i, R
                                        Real v_dot_r, Real r2, Real eta2) {
   // Zero for receding pairs by a select, not an early return: a warp whose lanes disagree would run
   // both sides of the branch and reconverge.
+  const Real approach = v_dot_r < Real(0) ? v_dot_r : Real(0);
   // One division, and the halves of cbar and rhobar cancel: -m_j Pi_ij = m_j alpha (c_i + c_j) h v.r /
   // ((r^2 + eta^2)(rho_i + rho_j)) (a reciprocal and a product fewer per pair on the GPU).
-  const Real approach = v_dot_r < Real(0) ? v_dot_r : Real(0);
   return m_j * alpha * (c_i + c_j) * h * approach / ((r2 + eta2) * (rho_i + rho_j));
 }
 
