@@ -13,7 +13,12 @@ accepts its candidate. Counted per warp:
   row masks  (--row-masks): the row's candidates tested 32 at a time into a mask, then one sum per set
              bit, as many as the thread with the most;
   one by one each thread searching on to its next accepted candidate before each sum (what batching
-             pairs one at a time would cost: the warp waits for its longest search).
+             pairs one at a time would cost: the warp waits for its longest search);
+  cluster    the warp as one cluster of i-particles: it loads the candidates of the rows around all of
+             its cells 32 at a time, every thread tests every candidate (one broadcast each, no
+             divergence), keeps its accepted pairs in a queue of Q slots, and the warp sums the queues
+             in rounds when one could overflow. Printed apart: tests per warp, and rounds per warp
+             with the lanes busy in them.
 Run with Debian's python3 (numpy): /usr/bin/python3 bench/warp_model.py
 """
 import math
@@ -161,6 +166,39 @@ def count_one_by_one(sweep):
     return tests / len(warps), sums / len(warps)
 
 
+def count_cluster(sweep, queue=16, sub=8):
+    """Per warp: candidates (each tested by all 32 threads), pushes into the queues and sum rounds,
+    with the lanes busy in the rounds; the candidates are those of the rows around the warp's box of
+    cells, trimmed along x to the warp's reach."""
+    cands = pushes = rounds = busy = 0
+    warps = sweep.warps()
+    for w in warps:
+        lo, hi = sweep.cell[w].min(0), sweep.cell[w].max(0)
+        xmin, xmax = sweep.pos[w, 0].min(), sweep.pos[w, 0].max()
+        order = []
+        for z in range(lo[2] - REACH, hi[2] + REACH + 1):
+            for y in range(lo[1] - REACH, hi[1] + REACH + 1):
+                gy = max(0, lo[1] - y - 1, y - hi[1] - 1) * CELL
+                gz = max(0, lo[2] - z - 1, z - hi[2] - 1) * CELL
+                if gy * gy + gz * gz > LIMIT2:
+                    continue
+                along = math.sqrt(LIMIT2 - gy * gy - gz * gz)
+                key = sweep.nc[0] * (y + sweep.nc[1] * z)
+                for j in range(sweep.begin[key + lo[0] - REACH], sweep.begin[key + hi[0] + REACH + 1]):
+                    if xmin - along <= sweep.pos[j, 0] <= xmax + along:
+                        order.append(j)
+        acc = np.array([[sweep.accepted(i, j) for j in order] for i in w], dtype=int)
+        fill = np.zeros(len(w), int)
+        for s in range(0, len(order), sub):
+            if fill.max() + sub > queue:
+                rounds, busy, fill[:] = rounds + fill.max(), busy + fill.sum(), 0
+            add = acc[:, s : s + sub].sum(1)
+            pushes, fill = pushes + add.max(), fill + add
+        rounds, busy, cands = rounds + fill.max(), busy + fill.sum(), cands + len(order)
+    n = len(warps)
+    return cands / n, pushes / n, rounds / n, busy / max(rounds, 1)
+
+
 def main():
     pos, cell = lattice()
     plain = Sorted(pos, cell, x_order=False)
@@ -180,6 +218,10 @@ def main():
         dt, ds = extra.get(name, (0, 0))
         work = iters * (test_cost + dt) + sums * (sum_cost + ds)
         print("%-11s %15.0f %10.0f  %.3f" % (name, iters, sums, work / base))
+    tests, pushes, rounds, lanes = count_cluster(ordered)
+    # a broadcast test about 11 instructions, a push 11, a round the sum and 10 for its queue slot
+    work = tests * 11 + pushes * 11 + rounds * (sum_cost + 10)
+    print("cluster     %15.0f tests, %.0f pushes, %.0f rounds of %.1f lanes: %.3f of plain" % (tests, pushes, rounds, lanes, work / base))
 
 
 if __name__ == "__main__":
