@@ -16,18 +16,9 @@ namespace {
 // relative L2 error of u_x at the last frame
 double steady_error(const std::filesystem::path& out) {
   const auto frames = read_series(out);
-  const auto& fr = frames.back();
-  const auto y = fr.coord(1);
-  const auto u = fr.column("velocity", 0);
-  const auto fluid = fr.fluid();
-  double num = 0, den = 0;
-  for (size_t i = 0; i < y.size(); ++i) {
-    if (!fluid[i]) continue;
-    const double ue = two_layer_u(y[i], 0.1, 1000 * 2e-6, 500 * 1e-6, 1e-3);
-    num += (u[i] - ue) * (u[i] - ue);
-    den += ue * ue;
-  }
-  return std::sqrt(num / den);
+  return fluid_error(
+      frames.back(), "velocity", 1, [](double y) { return two_layer_u(y, 0.1, 1000 * 2e-6, 500 * 1e-6, 1e-3); },
+      [](double) { return true; });
 }
 
 }  // namespace

@@ -21,17 +21,8 @@ void check_profiles(const std::filesystem::path& out, Exact exact, double tolera
   ASSERT_EQ(frames.size(), 6u);  // t = 0 and the five comparison times
   for (const auto& fr : frames) {
     if (fr.time == 0) continue;
-    const auto y = fr.coord(1);
-    const auto u = fr.column("velocity", 0);
-    const auto fluid = fr.fluid();
-    double num = 0, den = 0;
-    for (size_t i = 0; i < y.size(); ++i) {
-      if (!fluid[i]) continue;
-      const double ue = exact(y[i], fr.time);
-      num += (u[i] - ue) * (u[i] - ue);
-      den += ue * ue;
-    }
-    const double err = std::sqrt(num / den);
+    const double err = fluid_error(
+        fr, "velocity", 1, [&](double y) { return exact(y, fr.time); }, [](double) { return true; });
     EXPECT_LE(err, tolerance) << "t = " << fr.time;
     std::printf("    t = %-8g relative L2 error %.3e\n", fr.time, err);
   }

@@ -23,17 +23,8 @@ void check(const std::string& tutorial, Exact exact) {
   ASSERT_EQ(frames.size(), 6u);
   for (const auto& fr : frames) {
     if (fr.time == 0) continue;
-    const auto y = fr.coord(1);
-    const auto u = fr.column("velocity", 0);
-    const auto fluid = fr.fluid();
-    double num = 0, den = 0;
-    for (size_t i = 0; i < y.size(); ++i)
-      if (fluid[i]) {
-        const double ue = exact(y[i], fr.time);
-        num += (u[i] - ue) * (u[i] - ue);
-        den += ue * ue;
-      }
-    const double err = std::sqrt(num / den);
+    const double err = fluid_error(
+        fr, "velocity", 1, [&](double y) { return exact(y, fr.time); }, [](double) { return true; });
     std::printf("    %s (GPU, float) t = %-8g relative L2 error %.3e\n", tutorial.c_str(), fr.time, err);
     EXPECT_LE(err, 0.01) << "t = " << fr.time;
   }
