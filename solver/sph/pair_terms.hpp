@@ -100,7 +100,9 @@ struct PairTerms {
     // sweep built for walls at rest loads no wall velocity.
     const V v_wall = flow().moving_walls ? s.group[Tag::group(nb.tag)].velocity : V::zero();
     const Real v_dot_r = nb.fluid ? dot(vi - nb.v, rij) : dot(vi - v_wall, rij);
-    drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * v_dot_r;
+    // Both terms are linear in the kernel's f (the diffusion through its Laplacian weight), so the pair
+    // multiplies their sum by f once: two products fewer per pair in the GPU sweeps.
+    Real rate = continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * v_dot_r;
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
     if (flow().density_diffusion != DensityDiffusion::none) {
@@ -108,10 +110,11 @@ struct PairTerms {
       const Real difference = flow().density_diffusion == DensityDiffusion::fourtakas
                                   ? dynamic_density_difference(rho_i, nb.rho, s.hydrostatic_gradient[phase_i], rij)
                                   : density_difference(rho_i, nb.rho);
-      const Real dd =
-          density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_weight(k.f, r2, k.inv_eta2));
-      drho += nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
+      const Real dd_over_f =
+          density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_factor(r2, k.inv_eta2));
+      rate += nb.fluid && phase_of(nb.tag) == phase_i ? dd_over_f : Real(0);
     }
+    drho += k.f * rate;
   }
 
   // dv_i/dt contribution (acc), XSPH correction (xs) and shifting sums (sh) of neighbour nb.
