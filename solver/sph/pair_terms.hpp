@@ -100,9 +100,7 @@ struct PairTerms {
     // sweep built for walls at rest loads no wall velocity.
     const V v_wall = flow().moving_walls ? s.group[Tag::group(nb.tag)].velocity : V::zero();
     const Real v_dot_r = nb.fluid ? dot(vi - nb.v, rij) : dot(vi - v_wall, rij);
-    // Both terms are linear in the kernel's f (the diffusion through its Laplacian weight), so the pair
-    // multiplies their sum by f once: two products fewer per pair in the GPU sweeps.
-    Real rate = continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * v_dot_r;
+    drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * v_dot_r;
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
     if (flow().density_diffusion != DensityDiffusion::none) {
@@ -110,11 +108,14 @@ struct PairTerms {
       const Real difference = flow().density_diffusion == DensityDiffusion::fourtakas
                                   ? dynamic_density_difference(rho_i, nb.rho, s.hydrostatic_gradient[phase_i], rij)
                                   : density_difference(rho_i, nb.rho);
+      // Linear in its Laplacian weight f min(r^2/eta^2, 1): the product by f is the one that adds the term
+      // (a product fewer per pair on the GPU). Each term is added on its own, so that every sweep, whatever
+      // its switches, rounds the sums the same way (a sweep built for a fixed set gives the generic one's
+      // sums bit for bit: TermSets).
       const Real dd_over_f =
           density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_factor(r2, k.inv_eta2));
-      rate += nb.fluid && phase_of(nb.tag) == phase_i ? dd_over_f : Real(0);
+      drho += k.f * (nb.fluid && phase_of(nb.tag) == phase_i ? dd_over_f : Real(0));
     }
-    drho += k.f * rate;
   }
 
   // dv_i/dt contribution (acc), XSPH correction (xs) and shifting sums (sh) of neighbour nb.
