@@ -108,13 +108,9 @@ struct PairTerms {
       const Real difference = flow().density_diffusion == DensityDiffusion::fourtakas
                                   ? dynamic_density_difference(rho_i, nb.rho, s.hydrostatic_gradient[phase_i], rij)
                                   : density_difference(rho_i, nb.rho);
-      // Linear in its Laplacian weight f min(r^2/eta^2, 1): the product by f is the one that adds the term
-      // (a product fewer per pair on the GPU). Each term is added on its own, so that every sweep, whatever
-      // its switches, rounds the sums the same way (a sweep built for a fixed set gives the generic one's
-      // sums bit for bit: TermSets).
-      const Real dd_over_f =
-          density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_factor(r2, k.inv_eta2));
-      drho += k.f * (nb.fluid && phase_of(nb.tag) == phase_i ? dd_over_f : Real(0));
+      const Real dd =
+          density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_weight(k.f, r2, k.inv_eta2));
+      drho += nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
     }
   }
 
