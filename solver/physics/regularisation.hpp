@@ -10,9 +10,13 @@ namespace porosph {
 // Their pair weight (r_ij . grad_i W_ij) / max(r_ij^2, eta^2), with grad_i W_ij = f r_ij: f min(r^2/eta^2, 1),
 // the same value with no division per pair (a reciprocal fewer per pair on the GPU).
 template <class Real>
-PSPH_HD Real laplacian_weight(Real f, Real r2, Real inv_eta2) {
+PSPH_HD Real laplacian_factor(Real r2, Real inv_eta2) {
   const Real s = r2 * inv_eta2;
-  return f * (s < Real(1) ? s : Real(1));
+  return s < Real(1) ? s : Real(1);
+}
+template <class Real>
+PSPH_HD Real laplacian_weight(Real f, Real r2, Real inv_eta2) {
+  return f * laplacian_factor(r2, inv_eta2);
 }
 
 }  // namespace porosph

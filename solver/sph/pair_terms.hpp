@@ -100,7 +100,7 @@ struct PairTerms {
     // sweep built for walls at rest loads no wall velocity.
     const V v_wall = flow().moving_walls ? s.group[Tag::group(nb.tag)].velocity : V::zero();
     const Real v_dot_r = nb.fluid ? dot(vi - nb.v, rij) : dot(vi - v_wall, rij);
-    drho += continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * k.f * v_dot_r;
+    Real dd_over_f = Real(0);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
     if (flow().density_diffusion != DensityDiffusion::none) {
@@ -108,10 +108,15 @@ struct PairTerms {
       const Real difference = flow().density_diffusion == DensityDiffusion::fourtakas
                                   ? dynamic_density_difference(rho_i, nb.rho, s.hydrostatic_gradient[phase_i], rij)
                                   : density_difference(rho_i, nb.rho);
-      const Real dd =
-          density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_weight(k.f, r2, k.inv_eta2));
-      drho += nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
+      // Linear in its Laplacian weight f min(r^2/eta^2, 1), as the continuity term is in f.
+      const Real dd = density_diffusion_pair(delta_h_c0, nb.m, nb.rho, difference, laplacian_factor(r2, k.inv_eta2));
+      dd_over_f = nb.fluid && phase_of(nb.tag) == phase_i ? dd : Real(0);
     }
+    // One product by f for both terms (two fewer per pair on the GPU), in one expression: nvcc then fuses
+    // m_j v.r + diffusion into one FFMA in every sweep. With the diffusion added in its own statement under
+    // the switch's branch, a generic sweep did not fuse them where a fixed set did, and the two no longer
+    // gave the same sums (TermSets/cuda, bench/RESULTS.md 2026-12-24).
+    drho += k.f * (continuity_pair(flow().continuity, nb.m, rho_i, nb.rho) * v_dot_r + dd_over_f);
   }
 
   // dv_i/dt contribution (acc), XSPH correction (xs) and shifting sums (sh) of neighbour nb.
