@@ -31,7 +31,7 @@ PSPH_HD Real dynamic_density_difference(Real rho_i, Real rho_j, const Vec<Real, 
 }
 
 // difference: density_difference or dynamic_density_difference; weight: laplacian_weight
-// (physics/regularisation.hpp).
+// (physics/regularisation.hpp), or laplacian_factor for the term divided by the kernel's f.
 template <class Real>
 PSPH_HD Real density_diffusion_pair(Real delta_h_c0, Real m_j, Real rho_j, Real difference, Real weight) {
   // 2 delta h c0 m_j first: one constant in a sweep for particles of one mass, then one product by the

@@ -8,7 +8,8 @@
 namespace porosph {
 
 // Their pair weight (r_ij . grad_i W_ij) / max(r_ij^2, eta^2), with grad_i W_ij = f r_ij: f min(r^2/eta^2, 1),
-// the same value with no division per pair (a reciprocal fewer per pair on the GPU).
+// the same value with no division per pair (a reciprocal fewer per pair on the GPU). laplacian_factor is the
+// weight without f, for a pair that multiplies several terms by f at once.
 template <class Real>
 PSPH_HD Real laplacian_factor(Real r2, Real inv_eta2) {
   const Real s = r2 * inv_eta2;

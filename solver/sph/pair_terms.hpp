@@ -100,9 +100,9 @@ struct PairTerms {
     // sweep built for walls at rest loads no wall velocity.
     const V v_wall = flow().moving_walls ? s.group[Tag::group(nb.tag)].velocity : V::zero();
     const Real v_dot_r = nb.fluid ? dot(vi - nb.v, rij) : dot(vi - v_wall, rij);
-    Real dd_over_f = Real(0);
     // Density diffusion only within a phase: across an interface rho_i - rho_j is the density ratio, not noise.
     // Computed for every neighbour and selected, not branched on: a warp's lanes see walls and fluid mixed.
+    Real dd_over_f = Real(0);
     if (flow().density_diffusion != DensityDiffusion::none) {
       const Real delta_h_c0 = variable_h() ? s.delta_h_c0 * k.w.h / s.h : s.delta_h_c0;
       const Real difference = flow().density_diffusion == DensityDiffusion::fourtakas
