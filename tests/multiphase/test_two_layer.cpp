@@ -16,9 +16,8 @@ namespace {
 // relative L2 error of u_x at the last frame
 double steady_error(const std::filesystem::path& out) {
   const auto frames = read_series(out);
-  return fluid_error(
-      frames.back(), "velocity", 1, [](double y) { return two_layer_u(y, 0.1, 1000 * 2e-6, 500 * 1e-6, 1e-3); },
-      [](double) { return true; });
+  return fluid_error(frames.back(), "velocity", 1,
+                     [](double y) { return two_layer_u(y, 0.1, 1000 * 2e-6, 500 * 1e-6, 1e-3); });
 }
 
 }  // namespace

@@ -50,6 +50,11 @@ double fluid_error(const Frame& fr, const std::string& name, int axis, Exact exa
   }
   return std::sqrt(num / den);
 }
+// The same over every fluid particle.
+template <class Exact>
+double fluid_error(const Frame& fr, const std::string& name, int axis, Exact exact) {
+  return fluid_error(fr, name, axis, exact, [](double) { return true; });
+}
 
 // All frames listed in out_dir/series.pvd, in order.
 std::vector<Frame> read_series(const std::filesystem::path& out_dir);

@@ -21,8 +21,7 @@ void check_profiles(const std::filesystem::path& out, Exact exact, double tolera
   ASSERT_EQ(frames.size(), 6u);  // t = 0 and the five comparison times
   for (const auto& fr : frames) {
     if (fr.time == 0) continue;
-    const double err = fluid_error(
-        fr, "velocity", 1, [&](double y) { return exact(y, fr.time); }, [](double) { return true; });
+    const double err = fluid_error(fr, "velocity", 1, [&](double y) { return exact(y, fr.time); });
     EXPECT_LE(err, tolerance) << "t = " << fr.time;
     std::printf("    t = %-8g relative L2 error %.3e\n", fr.time, err);
   }

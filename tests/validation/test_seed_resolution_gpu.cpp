@@ -23,8 +23,7 @@ void check(const std::string& tutorial, Exact exact) {
   ASSERT_EQ(frames.size(), 6u);
   for (const auto& fr : frames) {
     if (fr.time == 0) continue;
-    const double err = fluid_error(
-        fr, "velocity", 1, [&](double y) { return exact(y, fr.time); }, [](double) { return true; });
+    const double err = fluid_error(fr, "velocity", 1, [&](double y) { return exact(y, fr.time); });
     std::printf("    %s (GPU, float) t = %-8g relative L2 error %.3e\n", tutorial.c_str(), fr.time, err);
     EXPECT_LE(err, 0.01) << "t = " << fr.time;
   }

@@ -78,8 +78,7 @@ StillWater still_water(const std::string& diffusion, const std::string& device) 
   };
   StillWater r{};
   if (frames.size() < 2) return r;
-  r.pressure_error = fluid_error(
-      frames.back(), "pressure", 1, [](double y) { return kRho0 * kG * (kDepth - y); }, [](double) { return true; });
+  r.pressure_error = fluid_error(frames.back(), "pressure", 1, [](double y) { return kRho0 * kG * (kDepth - y); });
   r.surface_rise = (surface(frames.back()) - surface(frames.front())) / kDp;
   std::printf("    %s: pressure error %.3e, surface rise %.3f dp after 3 s\n", diffusion.c_str(), r.pressure_error,
               r.surface_rise);

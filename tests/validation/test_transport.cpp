@@ -59,9 +59,8 @@ TEST_P(Transport, SlabDiffusion) {
   ASSERT_EQ(frames.size(), 3u);
   for (const auto& fr : frames) {
     if (fr.time == 0) continue;
-    const double err = fluid_error(
-        fr, "C.tracer", 1, [&](double z) { return slab_c(z, fr.time, 0.01, 0.45, 0.55, 1.0); },
-        [](double) { return true; });
+    const double err =
+        fluid_error(fr, "C.tracer", 1, [&](double z) { return slab_c(z, fr.time, 0.01, 0.45, 0.55, 1.0); });
     std::printf("    t = %-5g relative L2 error %.3e\n", fr.time, err);
     EXPECT_LE(err, 0.02) << "t = " << fr.time;
   }
