@@ -42,11 +42,11 @@ namespace porosph {
 // The threads of one warp active at this call (those of particles that have sums to do) must call it
 // together; visit(j, rij, r2, rho_j) as for_each_neighbour_within. Always by rows (CellGrid::row_sweep is
 // not consulted); CellGrid::cull is.
-template <int Batch, int D, class Visit>
+template <int Batch, int D, class Self, class Visit>
 __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid<D, float>& g,
                                                                   const uint32_t* cell_begin, uint32_t own_sort_key,
                                                                   const Lanes4<float>* xr, const Vec<float, D>& ri,
-                                                                  float support2, uint32_t self, Visit&& visit,
+                                                                  float support2, Self self, Visit&& visit,
                                                                   Candidates which) {
 #if defined(__CUDA_ARCH__)
   using V = Vec<float, D>;
@@ -122,7 +122,7 @@ __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid
         at[0] = ri[0] + cell_shift(g, 0, dx, 0);
         bound = __ldg(cell_begin + k + 1);
       }
-      if (j != self) {
+      if (is_other(j, self)) {
         const Lanes4<float> xj = read_only(xr + j);
         V rij;
         for (int d = 0; d < D; ++d) rij[d] = at[d] - xj.c[d];
@@ -167,9 +167,9 @@ namespace porosph {
 
 // The neighbour loop of the fluid sweeps and the wall pass: the batched one in the CUDA backend's device
 // code when POROSPH_GPU_BATCHED_SWEEP is on, for_each_neighbour_within everywhere else.
-template <int D, class Real, class Visit>
+template <int D, class Real, class Self, class Visit>
 PSPH_HD void for_each_sweep_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_sort_key,
-                                      const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, uint32_t self,
+                                      const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, Self self,
                                       Visit&& visit, Candidates which) {
 #if PSPH_DEVICE_CODE && POROSPH_GPU_BATCHED_SWEEP
   for_each_neighbour_within_batched<kGpuSweepBatch>(g, cell_begin, own_sort_key, xr, ri, support2, self, visit, which);

@@ -215,6 +215,13 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
 // Which particles of each adjacent cell a sweep visits (CellGrid::sort_key puts fluid keys before walls).
 enum class Candidates { fluid_only = 1, fluid_and_walls = 2 };
 
+// The `self` of the candidate loops below: the visiting particle's index, whose own candidate is skipped, or
+// EveryParticle for a sweep whose visit adds exactly zero for j = i (FluidPass in a fixed set), which then
+// drops the test from every candidate (one instruction each on the GPU) and sums one pair more.
+struct EveryParticle {};
+PSPH_HD constexpr bool is_other(uint32_t j, uint32_t self) { return j != self; }
+PSPH_HD constexpr bool is_other(uint32_t, EveryParticle) { return true; }
+
 #if !PSPH_DEVICE_CODE
 // The host's 2D walk for positions relative to the domain origin where nothing is culled (the CPU double
 // backend turns the cull off in 2D): the candidates of for_each_in_adjacent_rows in the same order, so the
@@ -454,10 +461,10 @@ struct RunCursor {
 // pairs needs, not once for each candidate that any thread accepts: in a model of lockstep warps on a
 // lattice (bench/warp_model.py; 3D, cells of half a support) 284 sums per warp instead of 409, for 174
 // accepted pairs per thread. The sums reload the neighbour's slot (an L1 hit) rather than keep 32 of them.
-template <int D, class Real, class Visit>
+template <int D, class Real, class Self, class Visit>
 PSPH_HD void for_each_neighbour_within_by_masks(const CellGrid<D, Real>& g, const uint32_t* cell_begin,
                                                 uint32_t own_sort_key, const Lanes4<Real>* xr, const Vec<Real, D>& ri,
-                                                Real support2, uint32_t self, Visit&& visit, Candidates which) {
+                                                Real support2, Self self, Visit&& visit, Candidates which) {
   using V = Vec<Real, D>;
   const int blocks = static_cast<int>(which);
   const Reachable<D, Real> reach{ri, g.cull ? Reachable<D, Real>::limit_for(support2) : Real(-1)};
@@ -480,7 +487,7 @@ PSPH_HD void for_each_neighbour_within_by_masks(const CellGrid<D, Real>& g, cons
         shift[0] = cell_shift(g, 0, tests.dx, 0);
         for (uint32_t b = 0; b < n; ++b) {
           if (tests.to(j0 + b)) shift[0] = cell_shift(g, 0, tests.dx, 0);
-          if (norm2(pair_vector(j0 + b, shift, xj)) < support2 && j0 + b != self) mask |= 1u << b;
+          if (norm2(pair_vector(j0 + b, shift, xj)) < support2 && is_other(j0 + b, self)) mask |= 1u << b;
         }
         shift[0] = cell_shift(g, 0, sums.dx, 0);
         for (; mask; mask &= mask - 1u) {
@@ -498,12 +505,12 @@ PSPH_HD void for_each_neighbour_within_by_masks(const CellGrid<D, Real>& g, cons
   for_each_adjacent_row(g, g.cell_of_sort_key(own_sort_key), reach, row);
 }
 
-// Every j != self with |r_ij|^2 < support2, as visit(j, r_ij, r2, rho_j): the neighbour's position
+// Every j with |r_ij|^2 < support2 that is_other(j, self), as visit(j, r_ij, r2, rho_j): the neighbour's position
 // slot (ParticleView::xr) carries its density, which every sweep needs, in the same load. (Compacting the
 // candidates into a branch-free batch first was tried on the CPU and was 10 % slower on the 2D dam break.)
-template <int D, class Real, class Visit>
+template <int D, class Real, class Self, class Visit>
 PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_t* cell_begin, uint32_t own_key,
-                                       const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, uint32_t self,
+                                       const Lanes4<Real>* xr, const Vec<Real, D>& ri, Real support2, Self self,
                                        Visit&& visit, Candidates which = Candidates::fluid_and_walls) {
   using V = Vec<Real, D>;
   if constexpr (kRowMaskSweepCompiled) {
@@ -521,13 +528,13 @@ PSPH_HD void for_each_neighbour_within(const CellGrid<D, Real>& g, const uint32_
                                      V rij;
                                      for (int d = 0; d < D; ++d) rij[d] = at[d] - xj.c[d];
                                      const Real r2 = norm2(rij);
-                                     if ((r2 < support2) & (j != self)) visit(j, rij, r2, xj.c[3]);
+                                     if ((r2 < support2) & is_other(j, self)) visit(j, rij, r2, xj.c[3]);
                                    });
       return;
     }
   }
   const auto candidate = [&](uint32_t j, const Lanes4<Real>& xj, const V& shift) {
-    if (j == self) return;
+    if (!is_other(j, self)) return;
     V rij;
     for (int d = 0; d < D; ++d) rij[d] = ri[d] - xj.c[d] + shift[d];
     const Real r2 = norm2(rij);

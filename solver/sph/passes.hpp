@@ -33,7 +33,17 @@ struct FluidPass {
       if constexpr (do_cont) t.continuity(nb, rij, r2, k, drho);
       if constexpr (do_mom) t.momentum(nb, rij, r2, k, acc, xs, sh);
     };
-    for_each_sweep_neighbour(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit,
+    // In a fixed set i's own pair adds exactly zero to every sum (r_ij = 0, v_ij = 0, rho_i - rho_i = 0, and
+    // no term that divides by r), so its sweep visits it rather than test every candidate for it; the
+    // generic sweep's sums stay the same bit for bit (TermSets). A periodic image of i lies beyond the
+    // support (make_params: a periodic direction spans at least 2 reach + 1 cells).
+    const auto self = [&] {
+      if constexpr (PairTerms<D, Real, T>::kFixed)
+        return EveryParticle{};
+      else
+        return i;
+    }();
+    for_each_sweep_neighbour(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, self, visit,
                              Candidates::fluid_and_walls);
     if constexpr (do_cont && !do_mom) p.set_drho(i, drho);
     if constexpr (do_mom) {

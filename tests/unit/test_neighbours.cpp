@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <set>
@@ -224,6 +225,27 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
         EXPECT_EQ(by_masks, plain) << "particle " << i << ", row masks";
         if (which == Candidates::fluid_and_walls) masked_pairs += by_masks.size() / (D + 2);
       }
+    }
+    // EveryParticle (the fixed-set sweeps): the pairs of the loop that skips i, in its order, and i itself
+    // once, at r_ij = 0 exactly, so that its pair terms add exactly zero
+    {
+      Vec<double, D> rel;
+      for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
+      std::vector<std::array<double, D + 2>> skipping, every;
+      const auto record = [](std::vector<std::array<double, D + 2>>& into) {
+        return [&into](uint32_t j, const Vec<double, D>& rij, double r2, double) {
+          std::array<double, D + 2> pair{static_cast<double>(j), r2};
+          for (int d = 0; d < D; ++d) pair[d + 2] = rij[d];
+          into.push_back(pair);
+        };
+      };
+      for_each_neighbour_within(grid, begin.data(), key[i], xr.data(), rel, support2, i, record(skipping));
+      for_each_neighbour_within(grid, begin.data(), key[i], xr.data(), rel, support2, EveryParticle{}, record(every));
+      const auto own = std::find_if(every.begin(), every.end(), [&](const auto& pair) { return pair[0] == i; });
+      ASSERT_NE(own, every.end()) << "particle " << i << " not visited with EveryParticle";
+      for (int k = 1; k < D + 2; ++k) EXPECT_EQ((*own)[k], 0.0) << "particle " << i << " sees itself off r = 0";
+      every.erase(own);
+      EXPECT_EQ(every, skipping) << "particle " << i << ", EveryParticle";
     }
     pairs += brute.size();
   }
