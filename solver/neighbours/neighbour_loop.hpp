@@ -216,9 +216,8 @@ PSPH_HD void for_each_in_adjacent_rows(const CellGrid<D, Real>& g, const uint32_
 enum class Candidates { fluid_only = 1, fluid_and_walls = 2 };
 
 // The `self` of the candidate loops below: the visiting particle's index, whose own candidate is skipped, or
-// EveryParticle, which drops that test from every candidate (one instruction each on the GPU). For a sweep
-// whose visit adds exactly zero for j = i (FluidPass in a fixed set, which then sums one pair more), or
-// in which i is never a candidate (the wall pass, which visits fluid only).
+// EveryParticle for a sweep whose visit adds exactly zero for j = i (FluidPass in a fixed set), which then
+// drops the test from every candidate (one instruction each on the GPU) and sums one pair more.
 struct EveryParticle {};
 PSPH_HD constexpr bool is_other(uint32_t j, uint32_t self) { return j != self; }
 PSPH_HD constexpr bool is_other(uint32_t, EveryParticle) { return true; }

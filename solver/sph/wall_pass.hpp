@@ -28,10 +28,8 @@ struct WallPassFunctor {
       const auto& vp_j = read_only(p.vp + j);
       sums.add(w, vp_j.c[3], vp_j.template head<D>(), rho_j, rij);
     };
-    // Only fluid neighbours count: the wall block of each cell is skipped whole, so wall i is never a
-    // candidate and no candidate is tested for it.
-    for_each_sweep_neighbour(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, EveryParticle{}, visit,
-                             Candidates::fluid_only);
+    // Only fluid neighbours count: the wall block of each cell is skipped whole.
+    for_each_sweep_neighbour(p.grid, p.cell_begin, p.key[i], p.xr, ri, s.search2, i, visit, Candidates::fluid_only);
     const auto& g = s.group[Tag::group(ti)];
     Real p_w;
     V v_ghost;
