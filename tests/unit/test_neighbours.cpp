@@ -121,7 +121,18 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   const double support2 = 4 * s.h * s.h;
   size_t pairs = 0, candidates_all = 0, candidates_reachable = 0, candidates_ordered = 0, candidates_rows = 0,
          masked_pairs = 0;
+  // j, r2 and r_ij of each pair a loop visits, in turn
+  using Pair = std::array<double, D + 2>;
+  const auto record = [](std::vector<Pair>& into) {
+    return [&into](uint32_t j, const Vec<double, D>& rij, double r2, double) {
+      Pair pair{static_cast<double>(j), r2};
+      for (int d = 0; d < D; ++d) pair[d + 2] = rij[d];
+      into.push_back(pair);
+    };
+  };
   for (uint32_t i = 0; i < n; ++i) {
+    Vec<double, D> rel;  // as the sweeps see particle i: relative to its cell, or to the domain's origin
+    for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
     std::set<uint32_t> brute;
     for (uint32_t j = 0; j < n; ++j) {
       if (j == i) continue;
@@ -140,8 +151,6 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     for (double radius2 : {-1.0, support2})
       for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
         std::set<uint32_t> found;
-        Vec<double, D> rel;
-        for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
         for_each_neighbour(
             grid, begin.data(), key[i], rel, radius2,
             [&](uint32_t j, const Vec<double, D>& shift) {
@@ -170,8 +179,6 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
       std::set<uint32_t> expected, walked, within;
       for (uint32_t j : brute)
         if (which == Candidates::fluid_and_walls || Tag::is_fluid(tag[j])) expected.insert(j);
-      Vec<double, D> rel;
-      for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
       for_each_x_ordered_candidate(grid, begin.data(), grid.cell_of_sort_key(key[i]), xr.data(), rel, support2,
                                    static_cast<int>(which),
                                    [&](uint32_t j, const Lanes4<double>& xj, const Vec<double, D>& at) {
@@ -208,37 +215,18 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
     if (cell_relative && row_sweep && !grid.x_bits) {
       auto masked = grid;
       masked.row_masks = true;
-      Vec<double, D> rel;
-      for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
       for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
-        // j, r2 and r_ij of each pair in turn
-        std::vector<double> plain, by_masks;
-        const auto record = [](std::vector<double>& into) {
-          return [&into](uint32_t j, const Vec<double, D>& rij, double r2, double) {
-            into.push_back(j);
-            into.push_back(r2);
-            for (int d = 0; d < D; ++d) into.push_back(rij[d]);
-          };
-        };
+        std::vector<Pair> plain, by_masks;
         for_each_neighbour_within(grid, begin.data(), key[i], xr.data(), rel, support2, i, record(plain), which);
         for_each_neighbour_within(masked, begin.data(), key[i], xr.data(), rel, support2, i, record(by_masks), which);
         EXPECT_EQ(by_masks, plain) << "particle " << i << ", row masks";
-        if (which == Candidates::fluid_and_walls) masked_pairs += by_masks.size() / (D + 2);
+        if (which == Candidates::fluid_and_walls) masked_pairs += by_masks.size();
       }
     }
     // EveryParticle (the fixed-set sweeps): the pairs of the loop that skips i, in its order, and i itself
     // once, at r_ij = 0 exactly, so that its pair terms add exactly zero
     {
-      Vec<double, D> rel;
-      for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
-      std::vector<std::array<double, D + 2>> skipping, every;
-      const auto record = [](std::vector<std::array<double, D + 2>>& into) {
-        return [&into](uint32_t j, const Vec<double, D>& rij, double r2, double) {
-          std::array<double, D + 2> pair{static_cast<double>(j), r2};
-          for (int d = 0; d < D; ++d) pair[d + 2] = rij[d];
-          into.push_back(pair);
-        };
-      };
+      std::vector<Pair> skipping, every;
       for_each_neighbour_within(grid, begin.data(), key[i], xr.data(), rel, support2, i, record(skipping));
       for_each_neighbour_within(grid, begin.data(), key[i], xr.data(), rel, support2, EveryParticle{}, record(every));
       const auto own = std::find_if(every.begin(), every.end(), [&](const auto& pair) { return pair[0] == i; });
