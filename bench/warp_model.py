@@ -19,6 +19,12 @@ accepts its candidate. Counted per warp:
              divergence), keeps its accepted pairs in a queue of Q slots, and the warp sums the queues
              in rounds when one could overflow. Printed apart: tests per warp, and rounds per warp
              with the lanes busy in them.
+  paired     two particles per thread (2t and 2t + 1 of 64 consecutive ones): one x-ordered walk over
+             the union of their rows, each candidate loaded once and tested for both, a sum for
+             either particle whenever one of the warp's threads accepts for it. Counted against the
+             x-ordered walk of the same 64 particles by two warps, on groups whose pairs each share a
+             row of cells (the others would need a second walk); printed apart, on a lattice long in x
+             as the dam break's rows are.
 Run with Debian's python3 (numpy): /usr/bin/python3 bench/warp_model.py
 """
 import math
@@ -43,9 +49,10 @@ def gap(k, x):
     return 0.0
 
 
-def lattice(n=36, seed=2):
+def lattice(n=36, seed=2, shape=None):
     rng = np.random.default_rng(seed)
-    g = np.stack(np.meshgrid(*[np.arange(n)] * 3, indexing="ij"), -1).reshape(-1, 3) * DP + 0.5 * DP
+    axes = [np.arange(k) for k in (shape or (n, n, n))]
+    g = np.stack(np.meshgrid(*axes, indexing="ij"), -1).reshape(-1, 3) * DP + 0.5 * DP
     pos = g + rng.normal(0.0, 0.05 * DP, g.shape)
     cell = np.floor(pos / CELL).astype(int)
     return pos, cell
@@ -199,6 +206,64 @@ def count_cluster(sweep, queue=16, sub=8):
     return cands / n, pushes / n, rounds / n, busy / max(rounds, 1)
 
 
+def paired_walk(sweep, a, b, row_a, row_b):
+    """The x-ordered walk of two particles of one row of cells over the union of their reach: forward
+    from the lower own column, backward from the column before it, each stopping once a candidate lies
+    beyond both particles' reach along x. Per iteration, whether a and b accept the candidate."""
+    rows = [r for r in (row_a, row_b) if r]
+    if not rows:
+        return [[], []]
+    key = rows[0][0]
+    cx = min(sweep.cell[a][0], sweep.cell[b][0])
+    lo = min(r[1] + r[2] for r in rows)
+    hi = max(r[1] + r[3] for r in rows)
+    reach = [(i, math.sqrt(max(LIMIT2 - r[4], 0.0)) + CELL / 2**X_BITS) for i, r in ((a, row_a), (b, row_b)) if r]
+    flags = lambda j: (bool(row_a) and sweep.accepted(a, j), bool(row_b) and sweep.accepted(b, j))
+    forward, backward = [], []
+    for j in range(sweep.begin[key + cx], sweep.begin[key + hi + 1]):
+        forward.append(flags(j))
+        if all(sweep.pos[j, 0] - sweep.pos[i, 0] > along for i, along in reach):
+            break
+    for j in range(sweep.begin[key + cx] - 1, sweep.begin[key + lo] - 1, -1):
+        backward.append(flags(j))
+        if all(sweep.pos[i, 0] - sweep.pos[j, 0] > along for i, along in reach):
+            break
+    return [forward, backward]
+
+
+def count_paired(sweep, stride=3):
+    """Per group of 64 particles whose pairs (2t, 2t + 1) each share a row of cells: iterations and sums
+    of the x-ordered walk by two warps, then of the paired walk by one (its sums for the first and the
+    second particle apart); the share of such pairs in different cells, and of groups left out."""
+    inner = np.nonzero(np.all((sweep.cell >= 3) & (sweep.cell <= sweep.nc - 4), axis=1))[0]
+    groups = [inner[i : i + 64] for i in range(0, len(inner) - 64, 64 * stride)]
+    single = np.zeros(2)
+    paired = np.zeros(3)
+    kept = straddling = 0
+    for w in groups:
+        pairs = list(zip(w[0::2], w[1::2]))
+        if not all((sweep.cell[a][1:] == sweep.cell[b][1:]).all() for a, b in pairs):
+            continue
+        kept += 1
+        straddling += sum(int(sweep.cell[a][0] != sweep.cell[b][0]) for a, b in pairs)
+        for half in (w[:32], w[32:]):
+            per_thread = [list(sweep.rows(i)) for i in half]
+            for r in range(len(per_thread[0])):
+                loops = [sweep.x_ordered(i, rows[r]) if rows[r] else [] for i, rows in zip(half, per_thread)]
+                for part in range(max(len(lp) for lp in loops)):
+                    single += lockstep([lp[part] if part < len(lp) else [] for lp in loops])
+        rows = [(list(sweep.rows(a)), list(sweep.rows(b))) for a, b in pairs]
+        for r in range(len(rows[0][0])):
+            loops = [paired_walk(sweep, a, b, ra[r], rb[r]) for (a, b), (ra, rb) in zip(pairs, rows)]
+            for part in range(2):
+                walks = [lp[part] for lp in loops]
+                length = max(len(s) for s in walks)
+                paired[0] += length
+                for k in range(2):
+                    paired[1 + k] += sum(any(len(s) > t and s[t][k] for s in walks) for t in range(length))
+    return single / kept, paired / kept, straddling / (32 * kept), 1 - kept / len(groups)
+
+
 def main():
     pos, cell = lattice()
     plain = Sorted(pos, cell, x_order=False)
@@ -222,6 +287,15 @@ def main():
     # a broadcast test about 11 instructions, a push 11, a round the sum and 10 for its queue slot
     work = tests * 11 + pushes * 11 + rounds * (sum_cost + 10)
     print("cluster     %15.0f tests, %.0f pushes, %.0f rounds of %.1f lanes: %.3f of plain" % (tests, pushes, rounds, lanes, work / base))
+    # the profiled costs of the dam break's x-ordered sweep (bench/RESULTS.md 2026-12-23): 25 instructions
+    # per candidate, 58 per sum; the second particle's distance test and select about 8 more per candidate
+    pos, cell = lattice(shape=(120, 14, 14))
+    (iters, sums), (p_iters, p_first, p_second), straddle, left = count_paired(Sorted(pos, cell, x_order=True))
+    single_work = iters * 25 + sums * 58
+    paired_work = p_iters * (25 + 8) + (p_first + p_second) * 58
+    print("paired      64 particles: x-order %.0f iterations and %.0f sums, paired %.0f and %.0f + %.0f: %.3f of "
+          "the candidates' and sums' work (%.0f %% of pairs in two cells, %.0f %% of groups left out)"
+          % (iters, sums, p_iters, p_first, p_second, paired_work / single_work, 100 * straddle, 100 * left))
 
 
 if __name__ == "__main__":
