@@ -98,7 +98,7 @@ class Sorted:
 
     def x_ordered(self, i, row):
         key, cx, lo, hi, across2 = row
-        along = math.sqrt(max(LIMIT2 - across2, 0.0)) + CELL / 2**X_BITS
+        along = reach_along(across2)
         forward, backward = [], []
         for j in range(self.begin[key + cx], self.begin[key + cx + hi + 1]):
             forward.append(self.accepted(i, j))
@@ -111,6 +111,11 @@ class Sorted:
         return [forward, backward]
 
 
+def reach_along(across2):
+    """How far along x the x-ordered walk goes in a row across2 (squared) away, with the slack of x order."""
+    return math.sqrt(max(LIMIT2 - across2, 0.0)) + CELL / 2**X_BITS
+
+
 def lockstep(loops):
     """Iterations and iterations with a sum of one loop run by a warp (loops: per thread, accepted flags)."""
     length = max((len(s) for s in loops), default=0)
@@ -118,16 +123,21 @@ def lockstep(loops):
     return length, sums
 
 
-def count(sweep, walk):
+def warp_count(sweep, w, walk):
+    """Iterations and iterations with a sum of the warp of particles w, row by row and part by part."""
     iters = sums = 0
+    per_thread = [list(sweep.rows(i)) for i in w]
+    for r in range(len(per_thread[0])):
+        loops = [walk(i, rows[r]) if rows[r] else [] for i, rows in zip(w, per_thread)]
+        for part in range(max(len(lp) for lp in loops)):
+            it, su = lockstep([lp[part] if part < len(lp) else [] for lp in loops])
+            iters, sums = iters + it, sums + su
+    return iters, sums
+
+
+def count(sweep, walk):
     warps = sweep.warps()
-    for w in warps:
-        per_thread = [list(sweep.rows(i)) for i in w]
-        for r in range(len(per_thread[0])):
-            loops = [walk(i, rows[r]) if rows[r] else [] for i, rows in zip(w, per_thread)]
-            for part in range(max(len(lp) for lp in loops)):
-                it, su = lockstep([lp[part] if part < len(lp) else [] for lp in loops])
-                iters, sums = iters + it, sums + su
+    iters, sums = np.sum([warp_count(sweep, w, walk) for w in warps], axis=0)
     return iters / len(warps), sums / len(warps)
 
 
@@ -217,7 +227,7 @@ def paired_walk(sweep, a, b, row_a, row_b):
     cx = min(sweep.cell[a][0], sweep.cell[b][0])
     lo = min(r[1] + r[2] for r in rows)
     hi = max(r[1] + r[3] for r in rows)
-    reach = [(i, math.sqrt(max(LIMIT2 - r[4], 0.0)) + CELL / 2**X_BITS) for i, r in ((a, row_a), (b, row_b)) if r]
+    reach = [(i, reach_along(r[4])) for i, r in ((a, row_a), (b, row_b)) if r]
     flags = lambda j: (bool(row_a) and sweep.accepted(a, j), bool(row_b) and sweep.accepted(b, j))
     forward, backward = [], []
     for j in range(sweep.begin[key + cx], sweep.begin[key + hi + 1]):
@@ -247,11 +257,7 @@ def count_paired(sweep, stride=3):
         kept += 1
         straddling += sum(int(sweep.cell[a][0] != sweep.cell[b][0]) for a, b in pairs)
         for half in (w[:32], w[32:]):
-            per_thread = [list(sweep.rows(i)) for i in half]
-            for r in range(len(per_thread[0])):
-                loops = [sweep.x_ordered(i, rows[r]) if rows[r] else [] for i, rows in zip(half, per_thread)]
-                for part in range(max(len(lp) for lp in loops)):
-                    single += lockstep([lp[part] if part < len(lp) else [] for lp in loops])
+            single += warp_count(sweep, half, sweep.x_ordered)
         rows = [(list(sweep.rows(a)), list(sweep.rows(b))) for a, b in pairs]
         for r in range(len(rows[0][0])):
             loops = [paired_walk(sweep, a, b, ra[r], rb[r]) for (a, b), (ra, rb) in zip(pairs, rows)]
