@@ -61,10 +61,12 @@ int main(int argc, char** argv) {
                                             : stable_timestep(cfg.time.limits, ph.h, ph.max_c0(), std::sqrt(st0.v_max2),
                                                               std::max(std::sqrt(st0.a_max2), 9.81), ph.max_nu());
     for (int i = 0; i < warmup; ++i) backend->step(dt);
+    const uint64_t sorts0 = backend->sorts();
     const auto t0 = std::chrono::steady_clock::now();
     StepStats st;
     for (int i = 0; i < steps; ++i) st = backend->step(dt);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const uint64_t sorts = backend->sorts() - sorts0;
     if (st.non_finite || st.lost) {
       std::fprintf(stderr, "porosph-bench: the case went wrong during the benchmark (NaN or lost particles)\n");
       return 4;
@@ -80,6 +82,8 @@ int main(int argc, char** argv) {
     std::printf("steps       %d timed after %d warm-up, dt = %.4g s\n", steps, warmup, dt);
     std::printf("wall time   %.3f s, %.3f ms/step\n", wall, 1e3 * wall / steps);
     std::printf("throughput  %.4g particle-steps/s\n", n * steps / wall);
+    std::printf("sorts       %llu cell sorts in the %d timed steps (skin %g of the support)\n",
+                static_cast<unsigned long long>(sorts), steps, ph.skin);
     // exact (hexadecimal) extremes after the timed steps: two builds that must visit the same pairs in the
     // same order show the same digits
     std::printf("state       max |v|^2 %a, max |a|^2 %a, rho/rho0 %a .. %a\n", st.v_max2, st.a_max2, st.rho_min,

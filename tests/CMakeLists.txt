@@ -52,6 +52,7 @@ add_executable(validation_tests
   validation/test_term_sets.cpp
   validation/test_pressure_lane.cpp
   validation/test_transport.cpp
+  validation/test_skin.cpp
   validation/test_seed_resolution_gpu.cpp)
 target_link_libraries(validation_tests PRIVATE porosph_test_support porosph_warnings)
 add_test(NAME validation COMMAND validation_tests --gtest_filter=*/cpu*:BackendAgreement.CpuFloat*:TermSetOf.*)  # cpu, cpufloat

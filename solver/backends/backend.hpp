@@ -32,6 +32,7 @@ class Backend {
   virtual StepperState save_state() = 0;    // everything a checkpoint needs, in the backend's order
   virtual void restore_state(const StepperState& s) = 0;
   virtual TermSet term_set() const = 0;  // the terms the fluid sweeps are built for, for the uploaded particles
+  virtual uint64_t sorts() const = 0;    // cell sorts since the upload or restore (fewer than steps with a skin)
 };
 
 // Raised when a requested backend cannot run here (no GPU, built without CUDA).

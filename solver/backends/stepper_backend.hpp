@@ -30,6 +30,7 @@ class StepperBackend final : public Backend {
   StepperState save_state() override { return stepper_.save_state(); }
   void restore_state(const StepperState& s) override { stepper_.restore_state(s); }
   TermSet term_set() const override { return stepper_.term_set(); }
+  uint64_t sorts() const override { return stepper_.sorts(); }
 
  private:
   std::unique_ptr<Exec> exec_;

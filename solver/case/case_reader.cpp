@@ -370,6 +370,14 @@ CaseConfig read_case(const std::filesystem::path& case_path, const std::vector<s
     require(c.time.history_every > 0, tt, "history_every", "must be > 0");
     tt.finish();
 
+    if (top.has("neighbours")) {
+      auto nt = top.table("neighbours");
+      ph.skin = nt.number_or("skin", 0.0);
+      require(ph.skin >= 0 && ph.skin <= 1, nt, "skin",
+              "must be in [0, 1] (a fraction of the support 2h; 0: sort every step)");
+      nt.finish();
+    }
+
     if (top.has("output")) {
       auto ot = top.table("output");
       c.output_dir = ot.string_or("directory", "out");

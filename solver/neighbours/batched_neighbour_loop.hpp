@@ -77,7 +77,8 @@ __device__ __forceinline__ void for_each_neighbour_within_batched(const CellGrid
   };
 
   const uint32_t own_key = g.cell_of_sort_key(own_sort_key);
-  const Reachable<D, float> reach{ri, g.cull ? Reachable<D, float>::limit_for(support2) : -1.0f};
+  Reachable<D, float> reach{ri, g.cull ? Reachable<D, float>::limit_for(support2) : -1.0f};
+  reach.widen_for_skin(g);
   const int nx = g.ncell[0], ny = g.ncell[1], nz = D == 3 ? g.ncell[D - 1] : 1;
   const int R = g.reach, side = 2 * R + 1, runs = g.periodic(0) ? 3 : 1, blocks = static_cast<int>(which);
   // One index q over the ranges (row, x-run, fluid or wall block), each set up afresh from q: what stays

@@ -33,6 +33,11 @@ struct CellGrid {
   // With cell-relative storage, swept by rows: test 32 candidates of a row into a bit mask before summing
   // any (neighbour_loop.hpp); the same pairs in the same order.
   bool row_masks = false;
+  // > 0: cells are (support + skin) / reach wide, and the particles are re-sorted only once one of them
+  // lies more than skin / 2 outside the cell it was sorted into (Stepper::finish_step); until then each
+  // keeps the key and the cell corner of its last sort, so a pair within the support is still within
+  // reach, and the cull widens its radius by the skin (Reachable::widen_for_skin, neighbour_loop.hpp).
+  Real skin = Real(0);
   Real x_order_scale;    // 2^x_bits / cell_size_r[0]
   Real x_slack;          // cell_size_r[0] / 2^x_bits
   uint32_t total_cells;  // cells in the grid

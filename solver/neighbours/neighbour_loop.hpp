@@ -47,6 +47,19 @@ struct Reachable {
   // skipped cell never holds a particle that the distance test would have accepted.
   PSPH_HD static Real limit_for(Real radius2) { return radius2 * (Real(1) + Real(1) / Real(1024)); }
   PSPH_HD bool beyond(Real gap2) const { return limit2 >= Real(0) && gap2 > limit2; }
+  // With a skin (CellGrid::skin) the particle and each candidate may lie up to skin / 2 outside the cells
+  // they were sorted into: the gaps are then taken from the particle's offset clamped into its cell (off
+  // by at most skin / 2) and compared with the radius widened by the skin, so no cell that can hold a
+  // neighbour is skipped.
+  PSPH_HD void widen_for_skin(const CellGrid<D, Real>& g) {
+    if (!(g.skin > Real(0)) || limit2 < Real(0)) return;
+    for (int d = 0; d < D; ++d) {
+      const Real cs = g.cell_size_r[d];
+      at[d] = at[d] < Real(0) ? Real(0) : at[d] > cs ? cs : at[d];
+    }
+    const Real r = sqrt_of(limit2) + g.skin;
+    limit2 = r * r;
+  }
 };
 
 // The steps of a row walk as functions, for the batched GPU sweep (batched_neighbour_loop.hpp), which sets
@@ -296,6 +309,7 @@ PSPH_HD void for_each_neighbour(const CellGrid<D, Real>& g, const uint32_t* cell
     g.cell_of_key(own_key, c);
     for (int d = 0; d < D; ++d) reach.at[d] = rel[d] - static_cast<Real>(c[d]) * g.cell_size_r[d];
   }
+  reach.widen_for_skin(g);
   if (g.row_sweep || !cell_relative_storage(g)) {
     for_each_in_adjacent_rows(g, cell_begin, own_key, reach, blocks, visit);
     return;

@@ -278,6 +278,9 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     std::fprintf(stderr, "porosph: done: %llu steps to t = %g in %.1f s (%.3g particle-steps/s); %d outputs in %s\n",
                  static_cast<unsigned long long>(sum.steps), sum.time, sum.wall_seconds,
                  sum.steps * static_cast<double>(sum.particles) / sum.wall_seconds, frame, pvd.path().string().c_str());
+  if (!opt.quiet && phys.skin > 0)
+    std::fprintf(stderr, "porosph: neighbour skin %g of the support: %llu cell sorts since the start or restart\n",
+                 phys.skin, static_cast<unsigned long long>(backend->sorts()));
   return sum;
 }
 

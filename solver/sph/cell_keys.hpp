@@ -67,6 +67,32 @@ struct CellKeyFunctor {
     p.key[i] = inside ? p.grid.sort_key(p.grid.key_of(c), wall) : p.grid.lost_key();
   }
 
+  // With a skin, between sorts: the key stays that of the last sort, and absolute storage derives rel from
+  // the moved position, unwrapped, so that the particle stays the image its cell holds.
+  PSPH_HD void keep_cell(uint32_t i) const {
+    if (p.grid.cell_relative) return;
+    for (int d = 0; d < D; ++d) p.xr[i].c[d] = static_cast<Real>(p.pos[d][i] - p.grid.origin[d]);
+  }
+
+  // How far the particle lies outside the cell of its key (Euclidean), which a skin lets grow between
+  // sorts (CellGrid::skin); infinite where the position is not finite, so that it forces a re-sort.
+  PSPH_HD float drift(uint32_t i) const {
+    const uint32_t k = p.key[i];
+    if (k == p.grid.lost_key()) return 0.0f;
+    int c[D] = {};
+    if (!p.grid.cell_relative) p.grid.cell_of_key(p.grid.cell_of_sort_key(k), c);
+    double out2 = 0;
+    for (int d = 0; d < D; ++d) {
+      const double r =
+          p.grid.cell_relative ? static_cast<double>(p.xr[i].c[d]) : p.pos[d][i] - p.grid.cell_origin(c[d], d);
+      const double cs = p.grid.cell_size[d];
+      const double o = r < 0.0 ? -r : r > cs ? r - cs : 0.0;
+      if (!(o <= 1e30)) return INFINITY;  // NaN or Inf
+      out2 += o * o;
+    }
+    return static_cast<float>(sqrt(out2));
+  }
+
   // Absolute storage (CPU, double): wrap, bin, and derive rel from the domain origin.
   PSPH_HD void bin_absolute(uint32_t i) const {
     double x[D];

@@ -66,9 +66,13 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
   g.reach = reach;
   g.row_sweep = sweep.by_rows;
   g.cull = sweep.cull;
-  g.row_masks = cell_relative && sweep.row_masks;
+  // the row masks and the x-ordered walk assume that every particle lies in its cell (no skin)
+  g.row_masks = cell_relative && sweep.row_masks && s.skin == 0;
   g.cell_relative = cell_relative;
-  const double support = s.support() / reach;
+  // with a skin the cells must also hold the particles that have drifted up to skin / 2 out of them
+  const double skin = s.skin * s.support();
+  const double support = (s.support() + skin) / reach;
+  g.skin = static_cast<Real>(skin);
   double total = 1;
   g.periodic_mask = 0;
   for (int d = 0; d < D; ++d) {
@@ -80,8 +84,8 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
       if (n < 2 * reach + 1)
         throw std::invalid_argument("periodic direction " + std::string(1, "xyz"[d]) + " is " + std::to_string(L) +
                                     " long but must span at least " + std::to_string(2 * reach + 1) +
-                                    " neighbour cells of 2h / " + std::to_string(reach) + " (" +
-                                    std::to_string((2 * reach + 1) * support) + ")");
+                                    " neighbour cells of " + (skin > 0 ? "(2h + skin) / " : "2h / ") +
+                                    std::to_string(reach) + " (" + std::to_string((2 * reach + 1) * support) + ")");
       g.ncell[d] = n;
       g.cell_size[d] = L / n;
       g.periodic_mask |= 1u << d;
@@ -98,7 +102,8 @@ CellGrid<D, Real> make_grid(const PhysicsSetup& s, int reach = 1, bool cell_rela
   // The order along x takes the sort key's spare bits, at most 8 (1/256 of a cell); with fewer than 3 the
   // slack would eat most of what the ordered walk saves.
   const int key_bits = bits_below(g.key_count());
-  g.x_bits = cell_relative && sweep.x_order.value_or(false) && key_bits <= 29 ? std::min(8, 32 - key_bits) : 0;
+  g.x_bits =
+      cell_relative && sweep.x_order.value_or(false) && key_bits <= 29 && s.skin == 0 ? std::min(8, 32 - key_bits) : 0;
   g.x_order_scale = static_cast<Real>(std::ldexp(1.0, g.x_bits) / g.cell_size[0]);
   g.x_slack = static_cast<Real>(std::ldexp(g.cell_size[0], -g.x_bits));
   return g;

@@ -54,6 +54,9 @@ struct PhysicsSetup {
 
   Integrator integrator = Integrator::symplectic;
   int verlet_reset = 40;
+  // Neighbour cells widened by skin x support, so that the cell sort is redone only when a particle has
+  // drifted more than half the skin out of its cell (CellGrid::skin); 0: re-sorted every step.
+  double skin = 0;
 
   MultiphaseSetup mp;
   TransportSetup transport;  // species, decay chains, reactions, miscibility

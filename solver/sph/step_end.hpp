@@ -14,10 +14,18 @@ struct StepEndFunctor {
   CellKeyFunctor<D, Real> bin;
   StepStatsFunctor<D, Real> stats;
 
+  // With a skin the particle keeps the key and cell corner of its last sort (CellGrid::skin), and the
+  // statistics carry how far it has drifted out of that cell.
   PSPH_HD StepStats operator()(uint32_t i) const {
     integrate(i);
-    bin(i);
-    return stats(i);
+    const bool keep_cell = bin.p.grid.skin > 0;
+    if (keep_cell)
+      bin.keep_cell(i);
+    else
+      bin(i);
+    StepStats s = stats(i);
+    if (keep_cell) s.drift = bin.drift(i);
+    return s;
   }
 };
 

@@ -12,7 +12,9 @@ struct StepStats {
   uint32_t non_finite = 0;  // fluid particles with NaN/Inf in position, velocity or density
   uint32_t lost = 0;        // particles outside the grid in a non-periodic direction
   uint32_t first_bad_id = 0xFFFFFFFFu;
-  uint32_t unused = 0;  // the padding made a field, so that a reduction writes every byte it copies back
+  // With a skin: the farthest any particle lies outside the cell it was last sorted into (CellKeyFunctor::
+  // drift). In what was padding, so that StepStats and checkpoints keep their size.
+  float drift = 0;
 
   PSPH_HD static StepStats combine(const StepStats& a, const StepStats& b) {
     StepStats r;
@@ -27,6 +29,7 @@ struct StepStats {
     r.non_finite = a.non_finite + b.non_finite;
     r.lost = a.lost + b.lost;
     r.first_bad_id = a.first_bad_id < b.first_bad_id ? a.first_bad_id : b.first_bad_id;
+    r.drift = a.drift > b.drift ? a.drift : b.drift;
     return r;
   }
 };

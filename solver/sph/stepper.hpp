@@ -89,6 +89,7 @@ class Stepper {
     verlet_count_ = 0;
     bin();
     last_stats_ = compute_stats();  // dv/dt is still zero
+    sorts_ = 0;
     sort_and_permute();
   }
 
@@ -139,12 +140,22 @@ class Stepper {
                                                               StepStatsFunctor<D, Real>{view(), params_}},
                            CombineStats{});
     lap(StageTimes::integrate);
-    sort_and_permute();
-    last_stats_ = stats.get();
+    if (!(grid_.skin > 0)) {
+      sort_and_permute();
+      last_stats_ = stats.get();
+    } else {
+      // With a skin the host must see the drift before it knows whether to re-sort (CellGrid::skin); a
+      // thousandth of the skin is kept back for the rounding of the drift.
+      last_stats_ = stats.get();
+      if (!(2 * static_cast<double>(last_stats_.drift) <= 0.999 * static_cast<double>(grid_.skin))) resort();
+    }
     lap(StageTimes::neighbours);
     if (timing_) ++times_.steps;
     return last_stats_;
   }
+
+  // Cell sorts since the upload or restore, the first included (fewer than steps + 1 with a skin).
+  uint64_t sorts() const { return sorts_; }
 
   // Stage timing synchronises the device after every stage: for benchmarks, off by default.
   void enable_timing(bool on) { timing_ = on; }
@@ -211,7 +222,10 @@ class Stepper {
       throw std::invalid_argument("the checkpoint holds arrays this case does not use (other physics switches?)");
     set_mass0(reinterpret_cast<const Real*>(find("mass")->bytes.data()));  // checked by the loop above
     refresh_pressures();  // a checkpoint of an older version holds the pressures of the step before
-    bin();
+    // With a skin the saved keys are those of the last sort, and re-sorting them keeps the order, so the
+    // run goes on as if uninterrupted; binning afresh would re-sort early.
+    if (!(grid_.skin > 0)) bin();
+    sorts_ = 0;
     sort_and_permute();
   }
 
@@ -250,6 +264,9 @@ class Stepper {
         } else {
           exec_.download(dbuf.data(), pos_[d], n_);
         }
+        // with a skin a particle may have drifted past a periodic end since its last sort
+        if (grid_.skin > 0)
+          for (uint32_t i = 0; i < n_; ++i) dbuf[i] = grid_.wrap(dbuf[i], d);
         place(ps.pos[d], dbuf);
         for (uint32_t i = 0; i < n_; ++i) rbuf[i] = vp[i].c[d];
         place(ps.vel[d], rbuf);
@@ -332,12 +349,19 @@ class Stepper {
   // Cell keys from the positions of this step.
   void bin() { exec_.for_each(n_, CellKeyFunctor<D, Real>{view()}); }
 
+  // With a skin: the cells of the positions now, and the sort by them.
+  void resort() {
+    bin();
+    sort_and_permute();
+  }
+
   // Sort by cell key, reorder particle data, cell ranges. dv/dt and drho/dt are dead here (the next step
   // recomputes them before any use), so their array is the scratch: the sort's alternate keys and values,
   // then each gather's target.
   void sort_and_permute() {
     static_assert(sizeof(L4) >= 2 * sizeof(uint32_t) && sizeof(L4) >= sizeof(double), "scratch too small");
     uint32_t* words = reinterpret_cast<uint32_t*>(ad_.data());
+    ++sorts_;
     if (grid_.x_bits) exec_.for_each(n_, XOrderKeyFunctor<D, Real>{view()});
     exec_.sort_cells(n_, grid_.key_count(), key_.data(), perm_.data(), cell_begin_.data(), words, words + n_,
                      grid_.x_bits);
@@ -449,6 +473,7 @@ class Stepper {
   SpeciesState<D, Real, Exec> species_;
   bool fixed_terms_;  // the fluid sweeps built for the case's terms where one is (sph/term_set.hpp)
   bool timing_ = false;
+  uint64_t sorts_ = 0;
   StageTimes times_;
   std::chrono::steady_clock::time_point last_;
 };

@@ -4,6 +4,7 @@
 # checkpoints are refused with a message and the previous one can be used instead. Species: a miscible
 # case (concentrations, reference volumes, masses) restarted from a mid-run checkpoint ends bit for bit
 # as the run that wrote it, history.csv and the line probe's CSV included. cpu-float (the GPU's storage) too.
+# With a neighbour skin too.
 set -u
 porosph="$1"
 case_dir="$(cd "$(dirname "$0")/../../tutorials/couette" && pwd)"
@@ -81,6 +82,13 @@ echo "not a checkpoint" >"$tmp/junk.bin"
 # checkpoint bit for bit too (the CUDA backend saves and restores the same arrays).
 resumes cpu-float "$case_dir" "$tmp/float" particles_0002.vtu --device cpu-float --set particles.dp=5e-5 \
   --set time.end=0.12 --set "time.output_times=[0.06, 0.12]" --set output.checkpoint_interval=0.06 --threads 2 --quiet
+# With a neighbour skin the particles keep the cells of their last sort between sorts: a restart must
+# keep them too (re-binning them would reorder the particles that have crossed a cell face since).
+for dev in cpu cpu-float; do
+  resumes "skin, $dev" "$case_dir" "$tmp/skin-$dev" particles_0002.vtu --device $dev --set neighbours.skin=0.1 \
+    --set particles.dp=5e-5 --set time.end=0.12 --set "time.output_times=[0.06, 0.12]" \
+    --set output.checkpoint_interval=0.06 --threads 2 --quiet
+done
 # Multiphase state (pairwise forces, shifting, adaptive h): a restart from the mid-run checkpoint ends bit
 # for bit where the run ended (the shifting displacement and each particle's h are part of the state).
 mp="$tmp/mpcase"

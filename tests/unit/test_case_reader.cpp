@@ -76,6 +76,17 @@ TEST(CaseReader, ImpossibleValuesAreRefused) {
   expect_error(replace(kValid, "periodic = [\"x\"]", "periodic = [\"z\"]"), {"domain.periodic", "not an axis"});
   // the periodic length must close the lattice
   expect_error(replace(kValid, "max = [1.0, 1.0]", "max = [1.01, 1.0]"), {"whole number of dp"});
+  expect_error(std::string(kValid) + "\n[neighbours]\nskin = -0.1\n", {"neighbours.skin", "must be in [0, 1]"});
+  expect_error(std::string(kValid) + "\n[neighbours]\nskin = 1.5\n", {"neighbours.skin", "must be in [0, 1]"});
+  expect_error(std::string(kValid) + "\n[neighbours]\nsking = 0.1\n", {"unknown key 'neighbours.sking'"});
+}
+
+TEST(CaseReader, NeighbourSkinReads) {
+  TempDir dir("case");
+  dir.write("case.toml", std::string(kValid) + "\n[neighbours]\nskin = 0.1\n");
+  EXPECT_DOUBLE_EQ(read_case(dir.path()).physics.skin, 0.1);
+  dir.write("case.toml", kValid);
+  EXPECT_EQ(read_case(dir.path()).physics.skin, 0.0);  // sorted every step unless asked
 }
 
 TEST(CaseReader, MissingPiecesAreNamed) {

@@ -17,21 +17,42 @@ using namespace porosph;
 
 namespace {
 
+// h = 0.013 over the box lo..hi, periodic where asked.
+PhysicsSetup box_setup(int dim, const double lo[3], const double hi[3], const bool periodic[3]) {
+  PhysicsSetup s;
+  s.dim = dim;
+  s.dp = 0.01;
+  s.h = 0.013;
+  for (int d = 0; d < dim; ++d) {
+    s.domain_min[d] = lo[d];
+    s.domain_max[d] = hi[d];
+    s.periodic[d] = periodic[d];
+  }
+  return s;
+}
+
+// What the key pass sees of the particles.
+template <int D>
+ParticleView<D, double> binning_view(const CellGrid<D, double>& grid, std::vector<double> (&pos)[D],
+                                     std::vector<Lanes4<double>>& xr, std::vector<uint32_t>& key,
+                                     std::vector<uint32_t>& tag) {
+  ParticleView<D, double> v{};
+  v.n = static_cast<uint32_t>(key.size());
+  for (int d = 0; d < D; ++d) v.pos[d] = pos[d].data();
+  v.xr = xr.data();
+  v.key = key.data();
+  v.tag = tag.data();
+  v.grid = grid;
+  return v;
+}
+
 template <int D>
 void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative,
                                bool row_sweep, bool x_order = false) {
   SCOPED_TRACE("reach " + std::to_string(reach) + (cell_relative ? ", cell-relative" : ", origin-relative") +
                (row_sweep ? ", by rows" : ", cell by cell") + (x_order ? ", in x order" : ""));
-  PhysicsSetup s;
-  s.dim = D;
-  s.dp = 0.01;
-  s.h = 0.013;
   const double lo[3] = {-0.1, 0.2, 0.0}, hi[3] = {0.137, 0.31, 0.09};
-  for (int d = 0; d < D; ++d) {
-    s.domain_min[d] = lo[d];
-    s.domain_max[d] = hi[d];
-    s.periodic[d] = periodic[d];
-  }
+  const PhysicsSetup s = box_setup(D, lo, hi, periodic);
   const auto grid = make_grid<D, double>(s, reach, cell_relative, SweepOptions{row_sweep, true, true, x_order});
   ASSERT_EQ(grid.x_bits > 0, x_order && cell_relative);
   std::mt19937 rng(seed);
@@ -46,13 +67,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   std::vector<uint32_t> key(n), perm(n), begin(grid.key_count() + 1), tag(n);
   // a third of the particles are walls: they sort into the second key block
   for (uint32_t i = 0; i < n; ++i) tag[i] = Tag::make(u01(rng) < 0.33 ? Kind::wall : Kind::fluid, 0, 0);
-  ParticleView<D, double> v{};
-  v.n = n;
-  for (int d = 0; d < D; ++d) v.pos[d] = pos[d].data();
-  v.xr = xr.data();
-  v.key = key.data();
-  v.tag = tag.data();
-  v.grid = grid;
+  const ParticleView<D, double> v = binning_view(grid, pos, xr, key, tag);
   // Bin from scratch; in cell-relative mode, also move every particle by up to two cells and re-bin, which
   // must agree with binning the moved positions from scratch.
   for (uint32_t i = 0; i < n; ++i) {
@@ -304,4 +319,128 @@ TEST(Neighbours, PeriodicLengthBelowThreeSupportsIsRefused) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("5 neighbour cells"), std::string::npos) << e.what();
   }
+}
+
+namespace {
+
+// With a skin (CellGrid::skin) particles keep the cells of their last sort while they drift up to half
+// the skin out of them: every sweep must still find every pair within the support, with the cull on.
+// The same drift without a skin loses pairs, which shows that the particles have left their cells' reach.
+template <int D>
+void check_drifted_pairs(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative) {
+  SCOPED_TRACE("reach " + std::to_string(reach) + (cell_relative ? ", cell-relative" : ", origin-relative"));
+  const double lo[3] = {-0.1, 0.2, 0.0}, hi[3] = {0.137, 0.31, 0.12};
+  PhysicsSetup s = box_setup(D, lo, hi, periodic);
+  s.skin = 0.25;
+  const double support = 2 * s.h, half_skin = 0.5 * s.skin * support;
+  for (bool with_skin : {true, false}) {
+    PhysicsSetup setup = s;
+    if (!with_skin) setup.skin = 0;
+    const auto grid = make_grid<D, double>(setup, reach, cell_relative);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u01(0, 1);
+    std::vector<double> pos[D];
+    for (int d = 0; d < D; ++d)
+      for (uint32_t i = 0; i < n; ++i) pos[d].push_back(lo[d] + (hi[d] - lo[d]) * u01(rng));
+    std::vector<Lanes4<double>> xr(n);
+    std::vector<uint32_t> key(n), perm(n), begin(grid.key_count() + 1), tag(n, Tag::make(Kind::fluid, 0, 0));
+    for (uint32_t i = 0; i < n; ++i) {
+      double x[D], r[D];
+      for (int d = 0; d < D; ++d) x[d] = pos[d][i];
+      bin_point(grid, x, false, key[i], r);
+      for (int d = 0; d < D; ++d) xr[i].c[d] = r[d];
+    }
+    OmpExec exec(2);
+    exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), begin.data(), nullptr, nullptr, 0);
+    std::vector<double> moved[D];
+    std::vector<Lanes4<double>> sorted(n);
+    std::uniform_real_distribution<double> normal_ish(-1, 1);
+    for (uint32_t i = 0; i < n; ++i) {
+      // a drift of up to half the skin in a random direction, as a step's integration leaves it; every
+      // third particle just inside half the skin beyond one face of its cell
+      double step[D], norm = 0;
+      for (int d = 0; d < D; ++d) {
+        step[d] = normal_ish(rng);
+        norm += step[d] * step[d];
+      }
+      const double length = half_skin * u01(rng) / std::sqrt(norm);
+      for (int d = 0; d < D; ++d) step[d] *= length;
+      if (i % 3 == 0) {
+        int c[D];
+        grid.cell_of_key(grid.cell_of_sort_key(key[i]), c);
+        const int a = static_cast<int>(i / 3 % D);
+        const double in_cell = pos[a][perm[i]] - grid.cell_origin(c[a], a);
+        const double target = u01(rng) < 0.5 ? -0.999 * half_skin : grid.cell_size[a] + 0.999 * half_skin;
+        for (int d = 0; d < D; ++d) step[d] = d == a ? target - in_cell : 0.0;
+      }
+      sorted[i] = xr[perm[i]];
+      for (int d = 0; d < D; ++d) {
+        moved[d].push_back(pos[d][perm[i]] + step[d]);
+        sorted[i].c[d] += step[d];
+      }
+    }
+    const CellKeyFunctor<D, double> bin{binning_view(grid, moved, sorted, key, tag)};
+    double drift_max = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      const double drift = bin.drift(i);
+      ASSERT_LE(drift, half_skin * (1 + 1e-6)) << "particle " << i;
+      drift_max = std::max(drift_max, drift);
+    }
+    EXPECT_GT(drift_max, 0.99 * half_skin);
+    size_t pairs = 0, missed = 0;
+    const double support2 = support * support;
+    for (uint32_t i = 0; i < n; ++i) {
+      Vec<double, D> rel;
+      for (int d = 0; d < D; ++d) rel[d] = sorted[i].c[d];
+      std::set<uint32_t> brute, found;
+      for (uint32_t j = 0; j < n; ++j) {
+        double r2 = 0;
+        for (int d = 0; d < D; ++d) {
+          double dx = moved[d][i] - moved[d][j];
+          if (periodic[d]) dx -= (hi[d] - lo[d]) * std::round(dx / (hi[d] - lo[d]));
+          r2 += dx * dx;
+        }
+        if (j != i && r2 < support2) brute.insert(j);
+      }
+      for_each_neighbour_within(
+          grid, begin.data(), key[i], sorted.data(), rel, support2, i,
+          [&](uint32_t j, const Vec<double, D>&, double, double) { EXPECT_TRUE(found.insert(j).second); });
+      pairs += brute.size();
+      if (with_skin) {
+        EXPECT_EQ(found, brute) << "particle " << i;
+      } else {
+        for (uint32_t j : brute) missed += !found.count(j);
+      }
+    }
+    EXPECT_GT(pairs, 10 * n);
+    if (!with_skin) {
+      EXPECT_GT(missed, 0u) << "the drift should take some pairs out of reach of cells without a skin";
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Neighbours, SkinKeepsThePairsOfDriftedParticles) {
+  const bool none[3] = {false, false, false}, all[3] = {true, true, true}, x[3] = {true, false, false};
+  for (int reach : {1, 2, 3})
+    for (bool cell_relative : {true, false}) {
+      check_drifted_pairs<2>(none, 600, 11, reach, cell_relative);
+      check_drifted_pairs<2>(x, 600, 12, reach, cell_relative);
+      check_drifted_pairs<3>(all, 1200, 13, reach, cell_relative);
+      check_drifted_pairs<3>(x, 1200, 14, reach, cell_relative);
+    }
+}
+
+TEST(Neighbours, SkinTurnsOffTheWalksThatAssumeParticlesInTheirCells) {
+  PhysicsSetup s;
+  s.dim = 3;
+  s.h = 0.013;
+  s.domain_max[0] = s.domain_max[1] = s.domain_max[2] = 0.3;
+  s.skin = 0.1;
+  const auto g = make_grid<3, float>(s, 2, true, SweepOptions{true, true, true, true, true});
+  EXPECT_EQ(g.x_bits, 0);
+  EXPECT_FALSE(g.row_masks);
+  EXPECT_FLOAT_EQ(g.skin, 0.1f * 0.026f);
+  EXPECT_DOUBLE_EQ(g.cell_size[0], 0.026 * 1.1 / 2);
 }
