@@ -46,6 +46,42 @@ ParticleView<D, double> binning_view(const CellGrid<D, double>& grid, std::vecto
   return v;
 }
 
+// Brute force: every j != i within the support of particle i, through the nearest periodic image.
+template <int D>
+std::set<uint32_t> pairs_within(const std::vector<double> (&pos)[D], uint32_t i, const bool periodic[3],
+                                const double lo[3], const double hi[3], double support2) {
+  std::set<uint32_t> within;
+  for (uint32_t j = 0; j < pos[0].size(); ++j) {
+    if (j == i) continue;
+    double r2 = 0;
+    for (int d = 0; d < D; ++d) {
+      double dx = pos[d][i] - pos[d][j];
+      if (periodic[d]) {
+        const double L = hi[d] - lo[d];
+        dx -= L * std::round(dx / L);
+      }
+      r2 += dx * dx;
+    }
+    if (r2 < support2) within.insert(j);
+  }
+  return within;
+}
+
+// Bins every particle from scratch: wrapped positions, keys and rel (CellGrid::cell_relative).
+template <int D>
+void bin_all(const CellGrid<D, double>& grid, std::vector<double> (&pos)[D], const std::vector<uint32_t>& tag,
+             std::vector<uint32_t>& key, std::vector<Lanes4<double>>& xr) {
+  for (uint32_t i = 0; i < key.size(); ++i) {
+    double x[D], r[D];
+    for (int d = 0; d < D; ++d) x[d] = pos[d][i];
+    bin_point(grid, x, Tag::is_wall(tag[i]), key[i], r);
+    for (int d = 0; d < D; ++d) {
+      pos[d][i] = x[d];
+      xr[i].c[d] = r[d];
+    }
+  }
+}
+
 template <int D>
 void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed, int reach, bool cell_relative,
                                bool row_sweep, bool x_order = false) {
@@ -70,15 +106,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   const ParticleView<D, double> v = binning_view(grid, pos, xr, key, tag);
   // Bin from scratch; in cell-relative mode, also move every particle by up to two cells and re-bin, which
   // must agree with binning the moved positions from scratch.
-  for (uint32_t i = 0; i < n; ++i) {
-    double x[D], r[D];
-    for (int d = 0; d < D; ++d) x[d] = pos[d][i];
-    bin_point(grid, x, Tag::is_wall(tag[i]), key[i], r);
-    for (int d = 0; d < D; ++d) {
-      pos[d][i] = x[d];
-      xr[i].c[d] = r[d];
-    }
-  }
+  bin_all(grid, pos, tag, key, xr);
   OmpExec exec(2);
   if (cell_relative) {
     std::uniform_real_distribution<double> jump(-2.0, 2.0);
@@ -148,20 +176,7 @@ void check_against_brute_force(const bool periodic[3], uint32_t n, unsigned seed
   for (uint32_t i = 0; i < n; ++i) {
     Vec<double, D> rel;  // as the sweeps see particle i: relative to its cell, or to the domain's origin
     for (int d = 0; d < D; ++d) rel[d] = xr[i].c[d];
-    std::set<uint32_t> brute;
-    for (uint32_t j = 0; j < n; ++j) {
-      if (j == i) continue;
-      double r2 = 0;
-      for (int d = 0; d < D; ++d) {
-        double dx = pos[d][i] - pos[d][j];
-        if (periodic[d]) {
-          const double L = hi[d] - lo[d];
-          dx -= L * std::round(dx / L);
-        }
-        r2 += dx * dx;
-      }
-      if (r2 < support2) brute.insert(j);
-    }
+    const std::set<uint32_t> brute = pairs_within(pos, i, periodic, lo, hi, support2);
     // every adjacent cell (radius2 < 0), and only those within the support of particle i
     for (double radius2 : {-1.0, support2})
       for (Candidates which : {Candidates::fluid_and_walls, Candidates::fluid_only}) {
@@ -344,12 +359,7 @@ void check_drifted_pairs(const bool periodic[3], uint32_t n, unsigned seed, int 
       for (uint32_t i = 0; i < n; ++i) pos[d].push_back(lo[d] + (hi[d] - lo[d]) * u01(rng));
     std::vector<Lanes4<double>> xr(n);
     std::vector<uint32_t> key(n), perm(n), begin(grid.key_count() + 1), tag(n, Tag::make(Kind::fluid, 0, 0));
-    for (uint32_t i = 0; i < n; ++i) {
-      double x[D], r[D];
-      for (int d = 0; d < D; ++d) x[d] = pos[d][i];
-      bin_point(grid, x, false, key[i], r);
-      for (int d = 0; d < D; ++d) xr[i].c[d] = r[d];
-    }
+    bin_all(grid, pos, tag, key, xr);
     OmpExec exec(2);
     exec.sort_cells(n, grid.key_count(), key.data(), perm.data(), begin.data(), nullptr, nullptr, 0);
     std::vector<double> moved[D];
@@ -392,16 +402,8 @@ void check_drifted_pairs(const bool periodic[3], uint32_t n, unsigned seed, int 
     for (uint32_t i = 0; i < n; ++i) {
       Vec<double, D> rel;
       for (int d = 0; d < D; ++d) rel[d] = sorted[i].c[d];
-      std::set<uint32_t> brute, found;
-      for (uint32_t j = 0; j < n; ++j) {
-        double r2 = 0;
-        for (int d = 0; d < D; ++d) {
-          double dx = moved[d][i] - moved[d][j];
-          if (periodic[d]) dx -= (hi[d] - lo[d]) * std::round(dx / (hi[d] - lo[d]));
-          r2 += dx * dx;
-        }
-        if (j != i && r2 < support2) brute.insert(j);
-      }
+      const std::set<uint32_t> brute = pairs_within(moved, i, periodic, lo, hi, support2);
+      std::set<uint32_t> found;
       for_each_neighbour_within(
           grid, begin.data(), key[i], sorted.data(), rel, support2, i,
           [&](uint32_t j, const Vec<double, D>&, double, double) { EXPECT_TRUE(found.insert(j).second); });
