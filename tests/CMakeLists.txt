@@ -16,7 +16,7 @@ if(NOT GTest_FOUND)
   add_library(GTest::gtest_main ALIAS gtest_main)
 endif()
 
-add_library(porosph_test_support STATIC support/test_support.cpp)
+add_library(porosph_test_support STATIC support/test_support.cpp support/fixed_steps.cpp)
 target_include_directories(porosph_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(porosph_test_support PUBLIC porosph_core GTest::gtest_main PRIVATE porosph_warnings)
 target_compile_definitions(porosph_test_support PRIVATE POROSPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

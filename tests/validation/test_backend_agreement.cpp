@@ -1,12 +1,11 @@
 // The float backends against the double CPU backend on the same case and the same number of steps:
 // channel flows at test resolution and the 3D dam break, velocities compared particle by particle (by id).
 #include <gtest/gtest.h>
-#include <cmath>
 
 #include <cstdio>
 
-#include "backends/backend.hpp"
 #include "case/particle_builder.hpp"
+#include "support/fixed_steps.hpp"
 #include "support/test_support.hpp"
 
 using namespace porosph;
@@ -19,26 +18,9 @@ double velocity_difference(const std::filesystem::path& dir, const std::vector<s
                            const BackendOptions& a, const BackendOptions& b, int steps, double* mass_drift_b) {
   const CaseConfig cfg = read_case(dir, overrides);
   const ParticleSet ps = build_particles(cfg);
-  ParticleSet out[2];
-  const BackendOptions opt[2] = {a, b};
-  for (int k = 0; k < 2; ++k) {
-    auto be = make_backend(cfg.physics, opt[k]);
-    be->upload(ps);
-    const double m0 = be->totals().mass[0];
-    for (int s = 0; s < steps; ++s) be->step(cfg.time.dt_fixed);
-    if (k == 1) *mass_drift_b = std::abs(be->totals().mass[0] - m0) / m0;
-    be->download(out[k]);
-  }
-  double num = 0, den = 0;
-  for (size_t i = 0; i < ps.size(); ++i) {
-    if (!Tag::is_fluid(ps.tag[i])) continue;
-    for (int d = 0; d < cfg.physics.dim; ++d) {
-      const double da = out[0].vel[d][i], db = out[1].vel[d][i];
-      num += (da - db) * (da - db);
-      den += da * da;
-    }
-  }
-  return std::sqrt(num / den);
+  const FixedSteps ra = run_fixed_steps(cfg, ps, a, steps), rb = run_fixed_steps(cfg, ps, b, steps);
+  *mass_drift_b = rb.mass_drift;
+  return fluid_difference(ra.end, rb.end, cfg.physics.dim).velocity;
 }
 
 // A channel case at test resolution.
