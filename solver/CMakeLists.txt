@@ -1,18 +1,28 @@
-# The SPH library (physics, backends, case reading, I/O, run driver) and the porosph executable.
-add_library(porosph_core STATIC
-  case/toml_table.cpp
-  case/case_reader.cpp
-  case/multiphase_reader.cpp
-  case/hydrostatic.cpp
-  case/species_reader.cpp
-  case/particle_builder.cpp
+# The SPH library, in three layers: particle and result files (io/), case files and the particles they
+# build (case/), and the physics' backends with the run driver (the rest). The fuzzers link only the
+# first two, so their sanitizer build compiles no stepper.
+add_library(porosph_io STATIC
   io/atomic_file.cpp
   io/vtu.cpp
   io/pvd.cpp
   io/history.cpp
   io/particle_io.cpp
   io/line_probe.cpp
-  io/checkpoint.cpp
+  io/checkpoint.cpp)
+target_include_directories(porosph_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(porosph_io PUBLIC toml11::toml11 PRIVATE porosph_warnings)
+target_compile_definitions(porosph_io PUBLIC TOML11_ERROR_MESSAGE_COLORIZED=false)
+
+add_library(porosph_case STATIC
+  case/toml_table.cpp
+  case/case_reader.cpp
+  case/multiphase_reader.cpp
+  case/hydrostatic.cpp
+  case/species_reader.cpp
+  case/particle_builder.cpp)
+target_link_libraries(porosph_case PUBLIC porosph_io PRIVATE porosph_warnings)
+
+add_library(porosph_core STATIC
   run/progress.cpp
   run/signals.cpp
   run/simulation.cpp
@@ -22,10 +32,8 @@ add_library(porosph_core STATIC
   backends/cpu/omp_stepper_3d_double.cpp
   backends/cpu/omp_stepper_2d_float.cpp
   backends/cpu/omp_stepper_3d_float.cpp)
-target_include_directories(porosph_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(porosph_core PUBLIC OpenMP::OpenMP_CXX toml11::toml11 Threads::Threads PRIVATE porosph_warnings)
-target_compile_definitions(porosph_core PUBLIC TOML11_ERROR_MESSAGE_COLORIZED=false)
+target_link_libraries(porosph_core PUBLIC porosph_case OpenMP::OpenMP_CXX Threads::Threads PRIVATE porosph_warnings)
 
 if(POROSPH_HAVE_CUDA)
   # Same Stepper and functors as the CPU backend, compiled by nvcc.
