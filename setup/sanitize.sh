@@ -2,6 +2,8 @@
 # Builds the CPU code with AddressSanitizer + UndefinedBehaviorSanitizer (preset asan, build-asan/) and
 # runs the unit tests, the transport and term-set validation tests (double and cpu-float backends), a
 # short multiphase run and the command-line checks under them. Any report fails the script.
+# The preset builds with clang: gcc 12 took four minutes per CPU stepper under the sanitizers, 11 of the
+# suite's 31 minutes on two cores, where clang takes half a minute.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
