@@ -2,6 +2,9 @@
 // the key and (where the value exists) its line, before any particle is made.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <filesystem>
+
 #include "case/case_config.hpp"
 #include "case/particle_builder.hpp"
 #include "sph/make_params.hpp"
@@ -160,4 +163,30 @@ TEST(CaseReader, FluidRegionsAndWallsFollowTheLatticeRules) {
   EXPECT_EQ(wall, 20u * 4u);
   EXPECT_GT(moving, 40u);
   EXPECT_EQ(ps.size(), 20u * 20u);  // walls replaced fluid; nothing doubled
+}
+
+// Every case committed under bench/ and tutorials/ reads with this reader, so that a change to the case
+// file's keys or checks cannot leave a benchmark or a tutorial behind unnoticed. The particles are not
+// built (some cases hold millions); a case whose particle files its Allrun meshes first (into its
+// particles/ folder) may stop at them, and at nothing else.
+TEST(CaseReader, EveryCommittedCaseReads) {
+  int cases = 0, meshed = 0;
+  for (const char* top : {"bench", "tutorials"})
+    for (const auto& e : std::filesystem::recursive_directory_iterator(source_root() / top)) {
+      if (e.path().filename() != "case.toml") continue;
+      ++cases;
+      try {
+        read_case(e.path());
+      } catch (const CaseError& err) {
+        const std::string unmeshed = "particle file '" + (e.path().parent_path() / "particles").string() + "/";
+        const std::string what = err.what();
+        if (what.find(unmeshed) != std::string::npos && what.find("does not exist") != std::string::npos)
+          ++meshed;
+        else
+          ADD_FAILURE() << what;
+      }
+    }
+  std::printf("    %d committed cases read, %d of them up to the particle files their Allrun meshes\n", cases, meshed);
+  EXPECT_GE(cases, 20);
+  EXPECT_LE(meshed, 1);
 }
