@@ -23,6 +23,12 @@ namespace porosph {
 
 namespace {
 
+// Weak compressibility holds density variations near 1 % (c0 about 10x the largest speed, Monaghan
+// 1994); five times that in any fluid particle means the sound speed is too low for the flow, and the
+// results are those of a compressible fluid. A warning, once per run: the run goes on (the density band
+// stops a blow-up).
+constexpr double kCompressibilityWarning = 0.05;
+
 std::vector<double> output_schedule(const TimeControl& tc) {
   std::set<double> t{0.0, tc.end};
   if (tc.output_interval > 0)
@@ -217,6 +223,7 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
   const double D_max = phys.transport.max_D();
   const double rate_max = phys.transport.rate_bound(concentration_bounds(ps, phys.transport));
   Progress progress(cfg.time.end, opt.quiet);
+  bool warned_compressible = false;
   while (next_out < schedule.size()) {
     double dt = cfg.time.dt_fixed > 0 ? cfg.time.dt_fixed
                                       : stable_timestep(cfg.time.limits, h, c_max, std::sqrt(st.v_max2),
@@ -239,6 +246,17 @@ RunSummary run_case(const CaseConfig& cfg, const RunOptions& opt) {
     if (st.non_finite)
       fail("the solution became NaN or Inf (blow-up; try a smaller dt or cfl)", t, step, st.first_bad_id);
     if (st.lost) fail(std::to_string(st.lost) + " particles left the domain", t, step, st.first_bad_id);
+    if (!warned_compressible && std::max(1 - st.rho_min, st.rho_max - 1) > kCompressibilityWarning) {
+      warned_compressible = true;
+      const bool low = 1 - st.rho_min > st.rho_max - 1;
+      progress.finish();  // the warning on a line of its own
+      std::fprintf(stderr,
+                   "porosph: warning: case '%s': rho/rho0 = %.4g at step %llu, t = %.6g (particle id %u): weakly "
+                   "compressible SPH keeps densities within about 1 %% of rho0; raise the phases' c0 (about 10x "
+                   "the largest speed). Not repeated.\n",
+                   cfg.name.c_str(), low ? st.rho_min : st.rho_max, static_cast<unsigned long long>(step), t,
+                   low ? st.rho_min_id : st.rho_max_id);
+    }
     if (st.rho_min < cfg.time.density_band[0] || st.rho_max > cfg.time.density_band[1]) {
       const bool low = st.rho_min < cfg.time.density_band[0];
       char what[160];

@@ -71,4 +71,40 @@ check nan-in-particle-file 3 "nan.csv. has a non-finite position" -- "$porosph" 
 if ! "$porosph" --version | grep -q cuda; then
   check no-cuda 6 "without the CUDA backend" -- "$porosph" run "$tmp/ok.toml" --device cuda --output "$tmp/o2"
 fi
+# A water column settling under gravity from uniform density compresses by about g H / c0^2: 20 % at
+# c0 = 1 m/s, which the run warns of once and goes on; 0.2 % at c0 = 10 m/s, which it does not.
+column() {  # column NAME C0
+  cat >"$tmp/$1.toml" <<CASE
+[case]
+dimension = 2
+[domain]
+min = [0.0, -0.004]
+max = [0.02, 0.03]
+periodic = ["x"]
+[particles]
+dp = 0.001
+[[phases]]
+name = "water"
+rho0 = 1000.0
+c0 = $2
+nu = 1e-6
+[physics]
+gravity = [0.0, -9.81]
+artificial_viscosity = 0.1
+[[fluid]]
+box = { min = [0.0, 0.0], max = [0.02, 0.02] }
+[[wall]]
+name = "bottom"
+plate = { axis = "y", at = 0.0, side = "below" }
+[time]
+end = 0.06
+CASE
+}
+column soft 1.0
+check compressible-warning 0 "warning: case '.*': rho/rho0 = 1\.[0-9]* at step .*raise the phases' c0" -- \
+  "$porosph" run "$tmp/soft.toml" --output "$tmp/o7" --quiet
+if [ "$(grep -c warning "$tmp/out")" != 1 ]; then echo "FAIL compressible-warning: not once"; cat "$tmp/out"; fail=1; fi
+column stiff 10.0
+check stiff-column-runs 0 "done" -- "$porosph" run "$tmp/stiff.toml" --output "$tmp/o8"
+if grep -q warning "$tmp/out"; then echo "FAIL stiff-column-runs: warned"; cat "$tmp/out"; fail=1; else echo "ok   no-warning"; fi
 exit $fail
