@@ -246,6 +246,23 @@ part_variants() {
   done
 }
 
+# The multiphase sweeps: bench/drainage3d with the sweeps built for the multiphase set and with the
+# generic ones (--generic-terms), alternated, twice, under the symplectic step (a density and a momentum
+# sweep) and under Verlet (one fused sweep). MP_BENCHES: more "BINARY|OPTIONS" entries timed in the same
+# rounds, e.g. porosph-bench builds with another POROSPH_MULTIPHASE_MIN_BLOCKS (backends/cuda).
+part_multiphase() {
+  local v integrator
+  for round in 1 2; do
+    for integrator in symplectic verlet; do
+      for v in "$bench|" "$bench|--generic-terms" ${MP_BENCHES:-}; do
+        log "round $round: ${v%%|*} drainage3d ($integrator) ${v#*|}"
+        # shellcheck disable=SC2086 # the options are words
+        timed_tail "${v%%|*}" bench/drainage3d --set "time.integrator=\"$integrator\"" ${v#*|}
+      done
+    done
+  done
+}
+
 # Nsight Compute counters of the fluid sweep and the wall pass (3D dam break, dp = 0.0035): executed
 # fp32 adds, multiplies and FMAs (flops = add + mul + 2 fma), bytes moved at DRAM, L2 and L1, and the
 # busiest unit's share of its peak, which is what the roof fraction in bench/RESULTS.md comes from.

@@ -39,23 +39,26 @@ struct PairTerms {
   V vi;
   Real rho_i, c_i, mu_i, h_i, inv_m_i;
   PressureOfI<Real> pressure_i;  // P_i with rho_i
-  uint32_t fluid_end;            // a fixed set's: the sorted particles before it are fluid, those after walls
+  uint32_t fluid_end;            // a set of one phase's: the sorted particles before it are fluid, those after walls
 
-  static constexpr bool kMultiphase = switches_of(T).multiphase, kFixed = switches_of(T).fixed;
-  PSPH_HD bool variable_h() const { return kMultiphase && s.mp.variable_h; }
+  static constexpr TermSwitches kSet = switches_of(T);
+  static constexpr bool kMultiphase = kSet.multiphase, kFixed = kSet.fixed, kOnePhase = kSet.one_phase;
+  PSPH_HD bool variable_h() const { return kSet.variable_h && s.mp.variable_h; }
   PSPH_HD bool multiphase_walls() const { return kMultiphase && s.mp.multiphase_walls; }
   PSPH_HD bool harmonic_viscosity() const { return kMultiphase && s.mp.harmonic_viscosity; }
   PSPH_HD bool pairwise() const { return kMultiphase && s.mp.pairwise; }
   PSPH_HD bool shifting() const { return kMultiphase && s.mp.shifting; }
   // The flow switches: constants in a sweep built for a fixed set.
   PSPH_HD FlowSwitches flow() const {
-    if constexpr (kFixed)
-      return switches_of(T).flow;
-    else
+    if constexpr (kFixed) {
+      FlowSwitches f = switches_of(T).flow;
+      if constexpr (kSet.artificial_from_case) f.artificial = s.artificial;
+      return f;
+    } else {
       return flow_switches(s);
+    }
   }
-  // A fixed set has one phase.
-  static PSPH_HD uint32_t phase_of(uint32_t tag) { return kFixed ? 0u : Tag::phase(tag); }
+  static PSPH_HD uint32_t phase_of(uint32_t tag) { return kOnePhase ? 0u : Tag::phase(tag); }
 
   PSPH_HD PairTerms(const ParticleView<D, Real>& p_, const SphParams<D, Real>& s_, uint32_t i_)
       : p(p_), s(s_), i(i_), phase_i(phase_of(p_.tag[i_])), ph_i(s_.phase[phase_i]) {
@@ -67,23 +70,23 @@ struct PairTerms {
     mu_i = rho_i * ph_i.nu;
     h_i = variable_h() ? p.hsml[i] : s.h;
     inv_m_i = pairwise() ? Real(1) / p.mass[i] : Real(0);
-    fluid_end = kFixed ? read_only(p.cell_begin + p.grid.total_cells) : 0u;
+    fluid_end = kOnePhase ? read_only(p.cell_begin + p.grid.total_cells) : 0u;
   }
 
   PSPH_HD PairKernel<D, Real> kernel(uint32_t j, Real r2) const {
     return pair_kernel(s, variable_h(), h_i, p.hsml, j, r2);
   }
 
-  // The state of neighbour j (rho_j from its position slot). A fixed set needs no tag and no mass array:
-  // it has one phase and one mass (sph/term_set.hpp), and its walls sort after its fluid (CellGrid::sort_key).
+  // The state of neighbour j (rho_j from its position slot). A set of one phase needs no tag and no mass
+  // array: it has one mass (sph/term_set.hpp), and its walls sort after its fluid (CellGrid::sort_key).
   PSPH_HD Neighbour<D, Real> neighbour(uint32_t j, Real rho_j) const {
     Neighbour<D, Real> nb;
-    nb.tag = kFixed ? 0u : read_only(p.tag + j);
-    nb.fluid = kFixed ? j < fluid_end : Tag::is_fluid(nb.tag);
+    nb.tag = kOnePhase ? 0u : read_only(p.tag + j);
+    nb.fluid = kOnePhase ? j < fluid_end : Tag::is_fluid(nb.tag);
     const auto& vp = read_only(p.vp + j);
     nb.v = vp.template head<D>();
     nb.p = vp.c[3];
-    nb.m = kFixed ? p.mass0 : read_only(p.mass + j);
+    nb.m = kOnePhase ? p.mass0 : read_only(p.mass + j);
     nb.rho = rho_j;
     if (!nb.fluid && multiphase_walls()) {
       const uint32_t phase_w = Tag::phase(nb.tag);

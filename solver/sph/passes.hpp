@@ -34,7 +34,8 @@ struct FluidPass {
       if constexpr (do_mom) t.momentum(nb, rij, r2, k, acc, xs, sh);
     };
     // In a fixed set i's own pair adds exactly zero to every sum (r_ij = 0, v_ij = 0, rho_i - rho_i = 0, and
-    // no term that divides by r), so its sweep visits it rather than test every candidate for it; the
+    // no term that divides by r: the pairwise force is zero at r = 0, and an adaptive h, whose pair kernel
+    // reads h_j, is in no fixed set), so its sweep visits it rather than test every candidate for it; the
     // generic sweep's sums stay the same bit for bit (TermSets). A periodic image of i lies beyond the
     // support (make_params: a periodic direction spans at least 2 reach + 1 cells).
     const auto self = [&] {

@@ -42,8 +42,9 @@ class Stepper {
 
   const SphParams<D, Real>& params() const { return params_; }
   uint32_t size() const { return n_; }
-  // The terms the fluid sweeps are built for: a fixed set only for particles of one mass (sph/term_set.hpp).
-  TermSet term_set() const { return term_set_of(params_, fixed_terms_ && one_mass()); }
+  // The terms the fluid sweeps are built for: a set of one phase only for particles of one mass
+  // (sph/term_set.hpp).
+  TermSet term_set() const { return term_set_of(params_, fixed_terms_, one_mass()); }
 
   // Uploads particles (any order).
   void upload(const ParticleSet& ps) {

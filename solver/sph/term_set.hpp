@@ -21,6 +21,10 @@ enum class TermSet : int {
   viscous,                 // one phase, no multiphase term, Monaghan pressure, standard continuity, laminar
                            // viscosity; no artificial viscosity, no density diffusion, no XSPH, walls at rest
                            // (pore flow)
+  multiphase,              // phases of any density and viscosity (drainage, layers, bubbles, two-phase dam
+                           // breaks): the multiphase terms from the case but an adaptive h, Colagrossi's
+                           // pressure and continuity forms, laminar viscosity, artificial viscosity from the
+                           // case; no density diffusion, no XSPH, walls at rest
 };
 
 // The switches of the terms that every case may have (the multiphase ones aside), and whether a wall
@@ -42,28 +46,33 @@ PSPH_HD FlowSwitches flow_switches(const SphParams<D, Real>& s) {
 
 // What a sweep built for a set knows of the case's switches.
 struct TermSwitches {
-  bool multiphase;  // a multiphase term may be on (then read from SphParams::mp)
-  bool fixed;       // flow is the case's (else read from SphParams by flow_switches)
+  bool multiphase;            // a multiphase term may be on (then read from SphParams::mp)
+  bool variable_h;            // with them, an adaptive smoothing length
+  bool fixed;                 // flow is the case's (else read from SphParams by flow_switches)
+  bool artificial_from_case;  // in a fixed flow, the artificial viscosity's switch is read all the same
+  bool one_phase;             // one phase, one mass, walls sorted after the fluid: no tag or mass read per neighbour
   FlowSwitches flow;
 };
 
 PSPH_HD constexpr TermSwitches switches_of(TermSet t) {
-  constexpr PressureForm mon = PressureForm::symmetric;
-  constexpr ContinuityForm std_c = ContinuityForm::standard;
+  constexpr PressureForm mon = PressureForm::symmetric, col = PressureForm::colagrossi;
+  constexpr ContinuityForm std_c = ContinuityForm::standard, col_c = ContinuityForm::colagrossi;
   constexpr DensityDiffusion none = DensityDiffusion::none;
   switch (t) {
     case TermSet::free_surface:
-      return {false, true, {false, true, false, DensityDiffusion::molteni, mon, std_c, false}};
+      return {false, false, true, false, true, {false, true, false, DensityDiffusion::molteni, mon, std_c, false}};
     case TermSet::free_surface_fourtakas:
-      return {false, true, {false, true, false, DensityDiffusion::fourtakas, mon, std_c, false}};
+      return {false, false, true, false, true, {false, true, false, DensityDiffusion::fourtakas, mon, std_c, false}};
     case TermSet::viscous:
-      return {false, true, {true, false, false, none, mon, std_c, false}};
+      return {false, false, true, false, true, {true, false, false, none, mon, std_c, false}};
+    case TermSet::multiphase:
+      return {true, false, true, true, false, {true, false, false, none, col, col_c, false}};
     case TermSet::no_multiphase:
-      return {false, false, {false, false, false, none, mon, std_c, false}};
+      return {false, false, false, false, false, {false, false, false, none, mon, std_c, false}};
     case TermSet::any:
       break;
   }
-  return {true, false, {false, false, false, none, mon, std_c, false}};
+  return {true, true, false, false, false, {false, false, false, none, mon, std_c, false}};
 }
 
 // Whether a case needs the multiphase terms of the fluid sweeps.
@@ -73,16 +82,26 @@ bool has_multiphase_terms(const SphParams<D, Real>& s) {
   return m.variable_h || m.multiphase_walls || m.harmonic_viscosity || m.pairwise || m.shifting;
 }
 
-// The set a case's sweeps run with: the fixed set its switches match (fixed false: none), else the most
-// general one it needs. A fixed set also assumes that every particle has the same mass, which stays
-// (ParticleView::mass0): the stepper asks for one only then.
+// Whether a case's switches are those of the fixed set t. A set of one phase also assumes that every
+// particle has the same mass, which stays (ParticleView::mass0; one_mass: the stepper's particles do).
 template <int D, class Real>
-TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true) {
-  if (has_multiphase_terms(s)) return TermSet::any;
-  if (fixed && s.n_phases == 1)
-    for (const TermSet t : {TermSet::free_surface, TermSet::free_surface_fourtakas, TermSet::viscous})
-      if (flow_switches(s) == switches_of(t).flow) return t;
-  return TermSet::no_multiphase;
+bool takes_set(const SphParams<D, Real>& s, TermSet t, bool one_mass) {
+  const TermSwitches ts = switches_of(t);
+  FlowSwitches flow = flow_switches(s);
+  if (ts.artificial_from_case) flow.artificial = ts.flow.artificial;
+  return ts.fixed && flow == ts.flow && (ts.multiphase || !has_multiphase_terms(s)) &&
+         (ts.variable_h || !s.mp.variable_h) && (!ts.one_phase || (s.n_phases == 1 && one_mass));
+}
+
+// The set a case's sweeps run with: the fixed set its switches match (fixed false: none), else the most
+// general one it needs.
+template <int D, class Real>
+TermSet term_set_of(const SphParams<D, Real>& s, bool fixed = true, bool one_mass = true) {
+  if (fixed)
+    for (const TermSet t :
+         {TermSet::free_surface, TermSet::free_surface_fourtakas, TermSet::viscous, TermSet::multiphase})
+      if (takes_set(s, t, one_mass)) return t;
+  return has_multiphase_terms(s) ? TermSet::any : TermSet::no_multiphase;
 }
 
 // Calls f(TermSetConstant<t>{}): the run-time set as a compile-time one.
@@ -100,6 +119,8 @@ void with_term_set(TermSet t, F&& f) {
       return f(TermSetConstant<TermSet::free_surface_fourtakas>{});
     case TermSet::viscous:
       return f(TermSetConstant<TermSet::viscous>{});
+    case TermSet::multiphase:
+      return f(TermSetConstant<TermSet::multiphase>{});
     case TermSet::any:
       break;
   }

@@ -1,7 +1,7 @@
 // The fluid sweeps built for a fixed term set (sph/term_set.hpp) give the sums of the sweep that reads
-// every switch from the case: a dam break (free surface) and Poiseuille start-up (viscous) stepped with
-// each, on each backend. And a case takes a fixed set only when every switch matches and its particles
-// have one mass.
+// every switch from the case: a dam break (free surface), Poiseuille start-up (viscous), a water-air dam
+// break and two layers sheared (multiphase) stepped with each, on each backend. And a case takes a fixed
+// set only when every switch matches, and a set of one phase only when its particles have one mass.
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -27,7 +27,7 @@ struct CaseRun {
 };
 
 // ||a - b|| / ||b - base|| over the fluid, of the velocity and of the density, base giving each
-// particle's reference velocity and density.
+// particle's reference velocity and density (of b's particle i; a's i is the same particle).
 template <class Base>
 void relative_difference(const ParticleSet& a, const ParticleSet& b, Base base, double& dv, double& drho) {
   double nv = 0, dv2 = 0, nr = 0, dr2 = 0;
@@ -83,6 +83,8 @@ Differences differences(const CaseRun& c, const std::string& device) {
   for (int k = 0; k < 2; ++k) {
     auto be = backend(cfg.physics, device, k == 1);
     be->upload(ps);
+    // the sweeps compared are the set's and the generic one
+    EXPECT_EQ(be->term_set(), k == 0 ? c.set : term_set_of(make_sph_params<2, double>(cfg.physics), false));
     StepStats st;
     for (int s = 0; s < c.steps; ++s) st = be->step(cfg.time.dt_fixed);
     // a run that blew up would compare noise
@@ -99,11 +101,10 @@ Differences differences(const CaseRun& c, const std::string& device) {
     be->download(probe[k]);
   }
   Differences r{};
-  const double rho0 = cfg.physics.phases[0].rho0;
   relative_difference(
       out[0], out[1],
-      [&](size_t) {
-        return std::pair{std::array<double, 2>{0, 0}, rho0};
+      [&](size_t i) {
+        return std::pair{std::array<double, 2>{0, 0}, cfg.physics.phases.at(Tag::phase(out[1].tag[i])).rho0};
       },
       r.run_v, r.run_rho);
   const ParticleSet& s = out[1];
@@ -133,6 +134,19 @@ TEST_P(TermSets, FixedSetsGiveTheGenericSums) {
        300,
        1e-4,
        TermSet::viscous},
+      // water and air (1000:1) with pairwise forces, shifting and artificial viscosity, walls of both phases:
+      // 0.01 s of the collapse at CFL 0.23 in the air
+      {source_root() / "tutorials" / "dambreak-two-phase",
+       {"particles.dp=0.01", "time.dt=1e-5"},
+       1000,
+       1.0,
+       TermSet::multiphase},
+      // two layers of different density and viscosity, harmonic mean, driven by a pressure gradient
+      {source_root() / "tutorials" / "two-layer-poiseuille",
+       {"particles.dp=5e-5", "time.dt=2e-5"},
+       300,
+       1e-4,
+       TermSet::multiphase},
   };
   // The same operations in the same order on the CPU: the same rates, and the same state after the steps
   // from the start. The GPU build (fast math) may contract and round them differently in the two sweeps:
@@ -184,6 +198,39 @@ TEST(TermSetOf, EverySwitchMustMatch) {
             }),
             TermSet::viscous);
   EXPECT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics), false), TermSet::no_multiphase);
+}
+
+// The multiphase set: Colagrossi's forms, laminar viscosity and walls at rest; artificial viscosity and
+// the multiphase terms as the case has them, an adaptive h aside; particles of several masses.
+TEST(TermSetOf, MultiphaseSwitchesMustMatch) {
+  const CaseConfig cfg = read_case(source_root() / "tutorials" / "dambreak-two-phase", {});
+  const auto set_of = [&](auto change, bool one_mass = false) {
+    PhysicsSetup ph = cfg.physics;
+    change(ph);
+    return term_set_of(make_sph_params<2, double>(ph), true, one_mass);
+  };
+  EXPECT_EQ(set_of([](PhysicsSetup&) {}), TermSet::multiphase);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.artificial_alpha = 0; }), TermSet::multiphase);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.mp.shifting.coefficient = 0; }), TermSet::multiphase);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.mp.pairwise.on = false; }), TermSet::multiphase);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.mp.viscosity_mean = ViscosityMean::harmonic; }), TermSet::multiphase);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.laminar = false; }), TermSet::any);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.pressure_form = PressureForm::symmetric; }), TermSet::any);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.continuity_form = ContinuityForm::standard; }), TermSet::any);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.density_diffusion = DensityDiffusion::molteni; }), TermSet::any);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.xsph_eps = 0.5; }), TermSet::any);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.groups.at(0).velocity[0] = 0.1; }), TermSet::any);
+  EXPECT_EQ(set_of([](PhysicsSetup& p) { p.mp.variable_h.on = true; }), TermSet::any);
+  EXPECT_EQ(term_set_of(make_sph_params<2, double>(cfg.physics), false, false), TermSet::any);
+  // one phase of one mass with Colagrossi's forms and laminar viscosity, and shifting: the multiphase set
+  // too, where a set of one phase has none of these
+  EXPECT_EQ(set_of(
+                [](PhysicsSetup& p) {
+                  p.phases.resize(1);
+                  p.groups.resize(1);
+                },
+                true),
+            TermSet::multiphase);
 }
 
 // A fixed set reads one mass for every particle (ParticleView::mass0): particles of two masses, uploaded

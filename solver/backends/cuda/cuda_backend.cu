@@ -10,17 +10,30 @@ namespace porosph {
 // stack at 9, 1.3 % faster on the dam break and 5 % on a viscous periodic box; the generic sweep without
 // multiphase terms at 9, where 8 (64 registers, 40 bytes of stack) was 1.4 % slower; the multiphase sweep
 // unbounded (H100, bench/RESULTS.md 2026-12-23). On 2026-12-15, before the sums shrank, 9 won by 13 %.
-// (POROSPH_SWEEP_MIN_BLOCKS: a compile definition that sets both bounds, to time others, bench/README.md)
+// The multiphase set's 3D sweeps, of either integrator, at 8 too: its momentum and fused sweeps then fit
+// 64 registers with 180-208 bytes of spills, against 91-92 registers unbounded, 80 at 6 blocks and 72 at
+// 7; bench/drainage3d ran 11.3 % faster than unbounded under the symplectic step and 16.7 % under Verlet,
+// 0.2 % faster than at 7 blocks and 3.5-6 % than at 6 (H200, bench/RESULTS.md 2026-12-25).
+// (POROSPH_SWEEP_MIN_BLOCKS: a compile definition that sets the first two bounds, and
+// POROSPH_MULTIPHASE_MIN_BLOCKS the third, to time others, bench/README.md)
 #ifdef POROSPH_SWEEP_MIN_BLOCKS
 constexpr int kFixedSetMinBlocks = POROSPH_SWEEP_MIN_BLOCKS, kGenericMinBlocks = POROSPH_SWEEP_MIN_BLOCKS;
 #else
 constexpr int kFixedSetMinBlocks = 8, kGenericMinBlocks = 9;
 #endif
-template <TermSet T>
-struct MinBlocksPerSm<FusedPass<3, float, T>> {
-  static constexpr int value = T == TermSet::any             ? 1
-                               : T == TermSet::no_multiphase ? kGenericMinBlocks
-                                                             : kFixedSetMinBlocks;
+#ifdef POROSPH_MULTIPHASE_MIN_BLOCKS
+constexpr int kMultiphaseMinBlocks = POROSPH_MULTIPHASE_MIN_BLOCKS;
+#else
+constexpr int kMultiphaseMinBlocks = 8;
+#endif
+constexpr int sweep_min_blocks(Sums what, TermSet t) {
+  if (t == TermSet::multiphase) return kMultiphaseMinBlocks;
+  if (what != Sums::both || t == TermSet::any) return 1;
+  return t == TermSet::no_multiphase ? kGenericMinBlocks : kFixedSetMinBlocks;
+}
+template <Sums S, TermSet T>
+struct MinBlocksPerSm<FluidPass<3, float, S, T>> {
+  static constexpr int value = sweep_min_blocks(S, T);
 };
 
 bool cuda_backend_compiled() { return true; }
