@@ -233,6 +233,18 @@ TEST(TermSetOf, MultiphaseSwitchesMustMatch) {
             TermSet::multiphase);
 }
 
+// The multiphase cases we ship run the multiphase set's sweeps, not the generic ones.
+TEST(TermSetOf, ShippedMultiphaseCasesTakeTheMultiphaseSet) {
+  for (const char* dir : {"bench/drainage3d", "tutorials/rising-bubble/hysing", "tutorials/rising-bubble/batchelor",
+                          "tutorials/two-layer-poiseuille", "tutorials/dambreak-two-phase"}) {
+    const CaseConfig cfg = read_case(source_root() / dir, {});
+    const bool three_d = cfg.physics.dim == 3;
+    const TermSet t = three_d ? term_set_of(make_sph_params<3, double>(cfg.physics), true, false)
+                              : term_set_of(make_sph_params<2, double>(cfg.physics), true, false);
+    EXPECT_EQ(t, TermSet::multiphase) << dir;
+  }
+}
+
 // A fixed set reads one mass for every particle (ParticleView::mass0): particles of two masses, uploaded
 // or restored from a checkpoint, run the generic sweep.
 TEST(TermSetOf, OneMassForAllParticles) {
