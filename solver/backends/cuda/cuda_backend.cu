@@ -5,17 +5,20 @@
 
 namespace porosph {
 
-// The blocks per SM the 3D Verlet sweeps are held to (registers = 65536 / (128 threads x blocks), in steps
-// of 8). The fixed term sets at 8: 64 registers and no stack, against 56 registers and 16-24 bytes of
-// stack at 9, 1.3 % faster on the dam break and 5 % on a viscous periodic box; the generic sweep without
-// multiphase terms at 9, where 8 (64 registers, 40 bytes of stack) was 1.4 % slower; the multiphase sweep
-// unbounded (H100, bench/RESULTS.md 2026-12-23). On 2026-12-15, before the sums shrank, 9 won by 13 %.
-// The multiphase set's 3D sweeps, of either integrator, at 8 too: its momentum and fused sweeps then fit
-// 64 registers with 180-208 bytes of spills, against 91-92 registers unbounded, 80 at 6 blocks and 72 at
-// 7; bench/drainage3d ran 11.3 % faster than unbounded under the symplectic step and 16.7 % under Verlet,
-// 0.2 % faster than at 7 blocks and 3.5-6 % than at 6 (H200, bench/RESULTS.md 2026-12-25).
-// (POROSPH_SWEEP_MIN_BLOCKS: a compile definition that sets the first two bounds, and
-// POROSPH_MULTIPHASE_MIN_BLOCKS the third, to time others, bench/README.md)
+// The blocks per SM the fluid sweeps are held to (registers = 65536 / (128 threads x blocks), in steps
+// of 8), where that measured faster; the others are unbounded.
+// - The one-phase 3D Verlet sweeps: the fixed term sets at 8, 64 registers and no stack, against 56
+//   registers and 16-24 bytes of stack at 9, 1.3 % faster on the dam break and 5 % on a viscous periodic
+//   box; the generic sweep without multiphase terms at 9, where 8 (64 registers, 40 bytes of stack) was
+//   1.4 % slower (H100, bench/RESULTS.md 2026-12-23). On 2026-12-15, before the sums shrank, 9 won by 13 %.
+// - The multiphase sweeps at 8, of either integrator: those of the multiphase set in 2D and 3D, and the
+//   generic ones in 3D. In 3D they then fit 64 registers with 180-456 bytes of spills (91-111 unbounded)
+//   and still run faster: bench/drainage3d +11 % (symplectic) and +17 % (Verlet) with the set, +21 % and
+//   +27 % with the generic sweeps; in 2D the set's fit 62 registers without spills (72-75 unbounded):
+//   the two-phase dam break +1.5 % and +6.6 %, the Hysing bubble +2.4 % (H200 and H100, bench/RESULTS.md
+//   2026-12-25).
+// (POROSPH_SWEEP_MIN_BLOCKS and POROSPH_MULTIPHASE_MIN_BLOCKS: compile definitions that set the one-phase
+// and the multiphase bounds, to time others, bench/README.md)
 #ifdef POROSPH_SWEEP_MIN_BLOCKS
 constexpr int kFixedSetMinBlocks = POROSPH_SWEEP_MIN_BLOCKS, kGenericMinBlocks = POROSPH_SWEEP_MIN_BLOCKS;
 #else
@@ -26,14 +29,14 @@ constexpr int kMultiphaseMinBlocks = POROSPH_MULTIPHASE_MIN_BLOCKS;
 #else
 constexpr int kMultiphaseMinBlocks = 8;
 #endif
-constexpr int sweep_min_blocks(Sums what, TermSet t) {
-  if (t == TermSet::multiphase) return kMultiphaseMinBlocks;
-  if (what != Sums::both || t == TermSet::any) return 1;
+constexpr int sweep_min_blocks(int dim, Sums what, TermSet t) {
+  if (t == TermSet::multiphase || (t == TermSet::any && dim == 3)) return kMultiphaseMinBlocks;
+  if (dim == 2 || what != Sums::both || t == TermSet::any) return 1;
   return t == TermSet::no_multiphase ? kGenericMinBlocks : kFixedSetMinBlocks;
 }
-template <Sums S, TermSet T>
-struct MinBlocksPerSm<FluidPass<3, float, S, T>> {
-  static constexpr int value = sweep_min_blocks(S, T);
+template <int D, Sums S, TermSet T>
+struct MinBlocksPerSm<FluidPass<D, float, S, T>> {
+  static constexpr int value = sweep_min_blocks(D, S, T);
 };
 
 bool cuda_backend_compiled() { return true; }
