@@ -6,7 +6,7 @@
 namespace porosph {
 
 // The blocks per SM the fluid sweeps are held to (registers = 65536 / (128 threads x blocks), in steps
-// of 8), where that measured faster; the others are unbounded.
+// of 8), where that measured faster; the others (the 2D one-phase and generic sweeps) are unbounded.
 // - The one-phase 3D Verlet sweeps: the fixed term sets at 8, 64 registers and no stack, against 56
 //   registers and 16-24 bytes of stack at 9, 1.3 % faster on the dam break and 5 % on a viscous periodic
 //   box; the generic sweep without multiphase terms at 9, where 8 (64 registers, 40 bytes of stack) was
@@ -17,8 +17,13 @@ namespace porosph {
 //   +27 % with the generic sweeps; in 2D the set's fit 62 registers without spills (72-75 unbounded):
 //   the two-phase dam break +1.5 % and +6.6 %, the Hysing bubble +2.4 % (H200 and H100, bench/RESULTS.md
 //   2026-12-25).
-// (POROSPH_SWEEP_MIN_BLOCKS and POROSPH_MULTIPHASE_MIN_BLOCKS: compile definitions that set the one-phase
-// and the multiphase bounds, to time others, bench/README.md)
+// - The one-phase 3D sweeps of the symplectic step (density, then momentum) at 8: 56-64 registers, no
+//   spills but 40 bytes in the generic momentum sweep (64-80 unbounded, and 7 blocks gave the compiler
+//   room for 72); +7.0 % on the viscous box, +5.7 % on the dam break, +7.6 % with its generic sweeps
+//   (H100, bench/RESULTS.md 2026-12-25).
+// (POROSPH_SWEEP_MIN_BLOCKS, POROSPH_MULTIPHASE_MIN_BLOCKS and POROSPH_SPLIT_MIN_BLOCKS: compile
+// definitions that set the one-phase Verlet, the multiphase and the one-phase symplectic bounds, to time
+// others, bench/README.md)
 #ifdef POROSPH_SWEEP_MIN_BLOCKS
 constexpr int kFixedSetMinBlocks = POROSPH_SWEEP_MIN_BLOCKS, kGenericMinBlocks = POROSPH_SWEEP_MIN_BLOCKS;
 #else
@@ -29,9 +34,15 @@ constexpr int kMultiphaseMinBlocks = POROSPH_MULTIPHASE_MIN_BLOCKS;
 #else
 constexpr int kMultiphaseMinBlocks = 8;
 #endif
+#ifdef POROSPH_SPLIT_MIN_BLOCKS
+constexpr int kSplitMinBlocks = POROSPH_SPLIT_MIN_BLOCKS;
+#else
+constexpr int kSplitMinBlocks = 8;
+#endif
 constexpr int sweep_min_blocks(int dim, Sums what, TermSet t) {
   if (t == TermSet::multiphase || (t == TermSet::any && dim == 3)) return kMultiphaseMinBlocks;
-  if (dim == 2 || what != Sums::both || t == TermSet::any) return 1;
+  if (dim == 2) return 1;
+  if (what != Sums::both) return kSplitMinBlocks;
   return t == TermSet::no_multiphase ? kGenericMinBlocks : kFixedSetMinBlocks;
 }
 template <int D, Sums S, TermSet T>
