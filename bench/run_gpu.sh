@@ -173,7 +173,7 @@ part_bench() {
   done
   log dambreak2d
   timed "$bench" bench/dambreak2d
-  log "drainage3d (two phases, the generic sweep)"
+  log "drainage3d (two phases, the sweeps of the multiphase set)"
   timed "$bench" bench/drainage3d
   # cells of one support (reach 1) and of half a support (reach 2) at each spacing
   for dp in ${DAMBREAK_DPS:-0.005 0.0035 0.003 0.00185}; do
